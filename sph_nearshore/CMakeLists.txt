@@ -1,0 +1,1 @@
+# sph_nearshore: see ARCHITECTURE.md (filled in by the sph_nearshore issue)

@@ -1,0 +1,31 @@
+# Tests, one folder per area; each area's tests carry its CTest label:
+# format, propagator, sph, coupling, gpu, cases, robustness (+ validation for
+# comparisons against measured data).
+#
+# hycoast_add_gtest(NAME LABELS l1 [l2...] SOURCES s1 [s2...] [LIBRARIES ...] [TIMEOUT s])
+# builds one GoogleTest executable and registers each TEST as a CTest test.
+# Tests run from the build tree's tests/ folder; HYCOAST_SOURCE_DIR,
+# HYCOAST_BINARY_DIR and HYCOAST_PYTHON are compiled in for data and tools.
+function(hycoast_add_gtest name)
+  cmake_parse_arguments(ARG "" "TIMEOUT" "LABELS;SOURCES;LIBRARIES" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_link_libraries(${name} PRIVATE GTest::gtest GTest::gtest_main hycoast_format ${ARG_LIBRARIES})
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/tests/common)
+  target_compile_definitions(${name} PRIVATE
+    HYCOAST_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    HYCOAST_BINARY_DIR="${CMAKE_BINARY_DIR}"
+    HYCOAST_PYTHON="${HYCOAST_PYTHON}")
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 600)
+  endif()
+  gtest_discover_tests(${name}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+    PROPERTIES LABELS "${ARG_LABELS}" TIMEOUT ${ARG_TIMEOUT}
+    DISCOVERY_TIMEOUT 60)
+endfunction()
+
+foreach(area format propagator sph coupling gpu cases robustness)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
