@@ -1,1 +1,16 @@
-# wave_propagator: see ARCHITECTURE.md (filled in by the wave_propagator issue)
+# wave_propagator: stage one, the multi-layer non-hydrostatic wave model.
+# Library hycoast_propagator = the solver (src/*.cpp) + incident signals and
+# wave analysis (src/waves/*.cpp); tools/*.cpp each become an executable.
+file(GLOB HYCOAST_PROPAGATOR_SOURCES CONFIGURE_DEPENDS
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp
+  ${CMAKE_CURRENT_SOURCE_DIR}/src/waves/*.cpp)
+add_library(hycoast_propagator STATIC ${HYCOAST_PROPAGATOR_SOURCES})
+target_include_directories(hycoast_propagator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hycoast_propagator PUBLIC hycoast_format Eigen3::Eigen)
+
+file(GLOB HYCOAST_PROPAGATOR_TOOLS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tools/*.cpp)
+foreach(tool_source ${HYCOAST_PROPAGATOR_TOOLS})
+  get_filename_component(tool ${tool_source} NAME_WE)
+  add_executable(${tool} ${tool_source})
+  target_link_libraries(${tool} PRIVATE hycoast_propagator)
+endforeach()
