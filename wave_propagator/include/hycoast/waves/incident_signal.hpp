@@ -1,0 +1,76 @@
+// Incident wave signals at the wave boundary of the flume (stage one).
+//
+// An IncidentSignal gives the surface elevation eta_in(t) at the boundary
+// (x = 0, still water level z = 0, bed at z = -depth) and the horizontal
+// velocity of the theory behind it, so that the propagator's weakly reflective
+// boundary and its layer velocities share one definition of the incoming waves.
+//
+// Kinds (the `type` key of the case file's [wave] table):
+//   "regular"           linear (Airy) wave: height, period, [phase]
+//   "stokes2"           second-order Stokes wave (Dean & Dalrymple 1991, ch. 11):
+//                       height, period, [phase]
+//   "jonswap"           random-phase sum of linear components from a JONSWAP
+//                       spectrum (Hasselmann et al. 1973): hm0, tp, [gamma = 3.3],
+//                       [f_min = 0.5/tp], [f_max = 3/tp], [components = 400], [seed = 1]
+//   "pierson_moskowitz" the same with gamma = 1 (Pierson & Moskowitz 1964 shape)
+//   "file"              a measured record, CSV (t [s], eta [m]) or NetCDF
+//                       (variables `time`, `eta`): path; linear transfer per
+//                       Fourier component for the velocity
+//   "solitary"          KdV/Boussinesq solitary wave: height, [t0 | x0]
+// and for all: [ramp_periods] (half-cosine ramp over that many
+// characteristic periods; default 2 for periodic signals, 0 for solitary).
+//
+// Phase convention: the first harmonic is eta = a sin(omega t + phase), so a
+// signal starts from still water at t = 0 (phase in radians, default 0).
+//
+// Velocities are "flux consistent": for the linear-superposition signals
+// (regular, jonswap, pierson_moskowitz, file) the profile is Wheeler-stretched
+// over the actual depth and scaled by d/(d+eta), so that the depth integral of
+// u over [-d, eta] equals the linear flux q = integral of u over [-d, 0]; the
+// boundary then injects no net volume over a wave period (the Stokes drift is
+// returned, as in a closed flume). The Stokes wave carries the uniform return
+// current -M/d of Stokes' second definition of celerity (zero mean mass flux).
+#pragma once
+
+#include <memory>
+#include <string>
+
+namespace hycoast {
+class CaseTable;
+}
+
+namespace hycoast::waves {
+
+class IncidentSignal {
+ public:
+  virtual ~IncidentSignal();
+  // eta_in(t) at the wave boundary, m, ramp included.
+  virtual double elevation(double t) const = 0;
+  // u_in at elevation z (-depth .. eta_in(t)), m/s, from the signal's theory, ramp included.
+  virtual double horizontal_velocity(double t, double z) const = 0;
+  // (1/(d + eta)) * integral of u over [-d, eta], m/s, ramp included.
+  virtual double depth_averaged_velocity(double t) const = 0;
+  // T (regular, Stokes), Tp (spectra, file: peak of the smoothed periodogram);
+  // for a solitary wave the time during which eta exceeds 1% of its height.
+  virtual double characteristic_period() const = 0;
+  // One line for logs and file attributes, e.g. "regular H=0.02 m T=2.02 s ramp 2 T".
+  virtual std::string describe() const = 0;
+};
+
+// Builds the signal described by the [wave] table of a case file, for a still-water
+// depth `depth` (m) at the boundary and gravity `gravity` (m s-2). Errors (unknown
+// type, missing or out-of-range keys, unreadable file, bad column or variable) are
+// InputError naming the file and the key, column or variable.
+std::unique_ptr<IncidentSignal> make_incident_signal(const hycoast::CaseTable& wave, double depth,
+                                                     double gravity);
+
+// Wavenumber k (rad/m) of the exact linear dispersion relation
+// omega^2 = g k tanh(k d), by Newton iteration from Fenton & McKee's (1990)
+// explicit approximation; accurate to round-off for every kd (shallow to deep).
+double linear_wavenumber(double omega, double depth, double gravity);
+
+// Half-cosine ramp: 0 for t <= 0, 0.5 (1 - cos(pi t / duration)) up to `duration`, then 1.
+// Zero value and zero slope at t = 0; duration <= 0 means no ramp.
+double half_cosine_ramp(double t, double duration);
+
+}  // namespace hycoast::waves
