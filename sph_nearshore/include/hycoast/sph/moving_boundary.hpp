@@ -1,0 +1,143 @@
+// The coupling's moving boundary (MB): a column of boundary particles at the
+// hybridization point whose horizontal motion reproduces the layer velocities
+// that the wave propagator stored in a boundary file (Altomare et al. 2014,
+// "hybridization" steps 3-4).
+//
+// How a particle's motion is built (all on the host, once, at construction):
+//  1. Layer mapping, per file record n and MB level j (one level = one row of
+//     particles at rest height z_j): the layer velocity u_k[n] of the layer k
+//     the particle lies in, either by its sigma at the record's surface
+//     elevation (the file's z_interface[n]) or by the still-water layer
+//     positions (as the paper did: "referring to the center of each SWASH
+//     layer in still water conditions"). Particles above the surface take the
+//     top layer's velocity so the column moves as one piece.
+//  2. Vertical smoothing (the paper's "weighted average for each particle
+//     using the information of the neighbour particles"): a Shepard-normalised
+//     Wendland C2 average over the levels within `smoothing_width`.
+//  3. Drift removal: the record's mean flux (record mean) or a centred running
+//     mean over a few wave periods is subtracted per level, so the MB does not
+//     wander away from its rest position.
+//  4. Ramp-up: a half-cosine factor over the first `ramp_duration` seconds.
+// The result is one value per record and level; between records the velocity
+// is linear in time (the file's own time interpolation), and the displacement
+// is the exact integral of that piecewise-linear velocity, from precomputed
+// cumulative trapezoid sums. There is no time-stepping error and no
+// first-order accumulation of noise.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hycoast/boundary_file.hpp"
+#include "hycoast/sph/prescribed_motion.hpp"
+
+namespace hycoast {
+class CaseTable;
+}
+
+namespace hycoast::sph {
+
+enum class LayerMapping {
+  sigma,        // the layer the particle lies in at the current surface elevation
+  still_water,  // the layer it lies in at rest (eta = 0), as in Altomare et al. 2014
+};
+
+enum class DriftRemoval {
+  none,
+  record_mean,   // subtract the mean over the part of the record the run uses
+  running_mean,  // subtract a centred running mean over `drift_window` seconds
+};
+
+struct MovingBoundaryOptions {
+  std::string file_name;       // the boundary file, for messages
+  std::size_t station = 0;     // station index in the file
+  double particle_spacing = 0.0;  // dp, m
+  int particle_layers = 3;        // columns of particles behind the MB face
+  // Rest height of the lowest MB particle row (z, m); the SPH lattice sets it,
+  // typically the bed + dp/2 of the fluid lattice.
+  double lowest_particle_z = 0.0;
+  // Height of the column above the highest crest in the file (m); negative:
+  // the file's largest crest-to-trough range, at least 4 dp.
+  double margin = -1.0;
+  LayerMapping mapping = LayerMapping::sigma;
+  // Support radius of the vertical smoothing (m); 0 disables it; negative:
+  // the thickest still-water layer of the file.
+  double smoothing_width = -1.0;
+  DriftRemoval drift = DriftRemoval::running_mean;
+  // Width of the running mean (s); negative: three mean zero-crossing periods
+  // of the surface elevation at the station.
+  double drift_window = -1.0;
+  // SPH time 0 corresponds to file time time.front() + time_offset (skips the
+  // propagator's spin-up).
+  double time_offset = 0.0;
+  double ramp_duration = 0.0;  // s, half-cosine ramp of the velocity
+};
+
+class MovingBoundary final : public PrescribedMotion {
+ public:
+  // `data` must already be validated by boundary::read_file (or built by a
+  // test). Throws InputError naming options.file_name for a station index out
+  // of range, a time offset beyond the record, or a column that does not fit.
+  MovingBoundary(const boundary::BoundaryData& data, const MovingBoundaryOptions& options);
+
+  // Reads the `[moving_boundary]` table of an SPH case file and the boundary
+  // file it names (a relative path is taken from the case file's directory).
+  // Keys: file, station (name; default the first), layers, margin, mapping
+  // ("sigma" | "still_water"), smoothing_width, drift ("running_mean" |
+  // "record_mean" | "none"), drift_window, time_offset, ramp_duration.
+  static std::unique_ptr<MovingBoundary> from_case(const CaseTable& table, double particle_spacing,
+                                                   double lowest_particle_z);
+
+  // Checks against the SPH domain before any particle moves; throws InputError
+  // naming the boundary file and the field: the station depth differs from the
+  // SPH bed at the MB (`bed_z_at_mb`, z of the bed) by more than dp/2; the
+  // station lies outside [domain_x_min, domain_x_max]; the run is longer than
+  // end_time().
+  void check_against_domain(double bed_z_at_mb, double domain_x_min, double domain_x_max,
+                            double run_duration) const;
+
+  // Rest positions (x, z) of the MB particles: `particle_layers` columns at
+  // x = station x - i dp (the fluid lies at larger x), rows from
+  // lowest_particle_z up to the highest crest plus the margin.
+  std::vector<std::array<double, 2>> rest_positions() const;
+
+  // PrescribedMotion: horizontal motion only; z stays at rest.
+  void evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z, double* x,
+                double* z, double* vx, double* vz) override;
+  double end_time() const override { return end_time_; }
+  std::string describe() const override;
+
+  // Motion of one level (row) at SPH time t in [0, end_time()].
+  double displacement(std::size_t level, double t) const;
+  double velocity(std::size_t level, double t) const;
+
+  std::size_t level_count() const { return level_z_.size(); }
+  double level_z(std::size_t level) const { return level_z_[level]; }
+  // Largest |displacement| of any level over the whole usable record (m), and
+  // the largest difference of displacement between neighbouring rows (m).
+  double max_excursion() const { return max_excursion_; }
+  double max_neighbour_separation() const { return max_neighbour_separation_; }
+  double station_x() const { return station_x_; }
+  double station_depth() const { return station_depth_; }
+  double drift_window() const { return drift_window_; }
+
+ private:
+  void check_time(double t) const;  // std::out_of_range outside [0, end_time()]
+  std::size_t level_of(double rest_z) const;
+
+  MovingBoundaryOptions options_;
+  std::string station_name_;
+  double station_x_ = 0.0, station_depth_ = 0.0;
+  double drift_window_ = 0.0;
+  double end_time_ = 0.0;
+  std::vector<double> level_z_;  // rest height of each row
+  // Per row: the final velocity at the used records (SPH time) and its
+  // cumulative integral, the displacement.
+  std::vector<boundary::CumulativeIntegral> rows_;
+  double max_excursion_ = 0.0, max_neighbour_separation_ = 0.0;
+};
+
+}  // namespace hycoast::sph

@@ -1,0 +1,366 @@
+// The coupling's moving boundary: see moving_boundary.hpp for the method.
+#include "hycoast/sph/moving_boundary.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+#include <stdexcept>
+
+#include "hycoast/case_file.hpp"
+#include "hycoast/input_error.hpp"
+
+namespace hycoast::sph {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+// Wendland C2 weight in one dimension, support radius `radius`
+// (Wendland 1995, psi_{3,1}): smooth, compact, positive.
+double wendland_c2_weight(double distance, double radius) {
+  const double q = distance / radius;
+  if (q >= 1.0) return 0.0;
+  const double one_minus = 1.0 - q;
+  return one_minus * one_minus * one_minus * (1.0 + 3.0 * q);
+}
+
+// Half-cosine ramp from 0 at t = 0 to 1 at t = duration.
+double ramp_factor(double t, double duration) {
+  if (duration <= 0.0 || t >= duration) return 1.0;
+  if (t <= 0.0) return 0.0;
+  return 0.5 * (1.0 - std::cos(kPi * t / duration));
+}
+
+// Mean period between zero up-crossings of eta (about its mean) over the
+// records [first, end); 0 if fewer than two up-crossings. Only sets the width
+// of the drift filter, so the crossing times are found by linear interpolation.
+double mean_zero_crossing_period(const std::vector<double>& time, const std::vector<double>& eta,
+                                 std::size_t first) {
+  const std::size_t end = time.size();
+  double mean = 0.0;
+  for (std::size_t n = first; n < end; ++n) mean += eta[n];
+  mean /= static_cast<double>(end - first);
+  double first_crossing = 0.0, last_crossing = 0.0;
+  std::size_t crossings = 0;
+  for (std::size_t n = first + 1; n < end; ++n) {
+    const double a = eta[n - 1] - mean, b = eta[n] - mean;
+    if (a < 0.0 && b >= 0.0) {
+      const double t = time[n - 1] + (time[n] - time[n - 1]) * (-a) / (b - a);
+      if (crossings == 0) first_crossing = t;
+      last_crossing = t;
+      ++crossings;
+    }
+  }
+  if (crossings < 2) return 0.0;
+  return (last_crossing - first_crossing) / static_cast<double>(crossings - 1);
+}
+
+std::string format_number(double value) {
+  std::ostringstream out;
+  out.precision(6);
+  out << value;
+  return out.str();
+}
+
+}  // namespace
+
+MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingBoundaryOptions& options)
+    : options_(options) {
+  const std::string& file = options_.file_name;
+  const auto& header = data.header;
+  if (options_.station >= header.station_count()) {
+    throw InputError(input_message(file, "station", "an index below the station count " +
+                                                        std::to_string(header.station_count())));
+  }
+  if (!(options_.particle_spacing > 0.0)) throw std::invalid_argument("MovingBoundary: dp must be > 0");
+  if (options_.particle_layers < 1) throw std::invalid_argument("MovingBoundary: particle_layers < 1");
+  const std::size_t layers = header.layer_count();
+  const std::size_t records = data.time_count();
+  const auto& station = header.stations[options_.station];
+  station_name_ = station.name;
+  station_x_ = station.x;
+  station_depth_ = station.depth;
+  const double dp = options_.particle_spacing;
+  if (records < 2 || layers < 1) {
+    throw InputError(input_message(file, "time", "at least two records and one layer"));
+  }
+
+  // SPH time of every record; records before SPH time 0 still feed the drift filter.
+  const double start = data.time.front() + options_.time_offset;
+  if (options_.time_offset < 0.0 || start >= data.time.back()) {
+    throw InputError(input_message(
+        file, "time_offset",
+        "an offset in [0, " + format_number(data.time.back() - data.time.front()) + ") s into the record, got " +
+            format_number(options_.time_offset)));
+  }
+  std::vector<double> file_time(records);
+  for (std::size_t n = 0; n < records; ++n) file_time[n] = data.time[n] - start;
+  const std::size_t first_used = static_cast<std::size_t>(
+      std::upper_bound(file_time.begin(), file_time.end(), 0.0) - file_time.begin() - 1);
+
+  std::vector<double> eta(records);
+  for (std::size_t n = 0; n < records; ++n) eta[n] = data.eta_at(n, options_.station);
+  const double eta_max = *std::max_element(eta.begin() + first_used, eta.end());
+  const double eta_min = *std::min_element(eta.begin() + first_used, eta.end());
+
+  // Rows of particles from the lowest one to above the highest crest plus the margin.
+  const double margin = options_.margin >= 0.0 ? options_.margin : std::max(eta_max - eta_min, 4.0 * dp);
+  const double top = eta_max + margin;
+  if (options_.lowest_particle_z < -station_depth_ - dp || options_.lowest_particle_z >= eta_min) {
+    throw InputError(input_message(file, "station_depth",
+                                   "the lowest MB particle (z = " + format_number(options_.lowest_particle_z) +
+                                       " m) between the bed (z = " + format_number(-station_depth_) +
+                                       " m) and the lowest trough"));
+  }
+  for (double z = options_.lowest_particle_z; z <= top + 1e-9 * dp; z += dp) level_z_.push_back(z);
+  const std::size_t levels = level_z_.size();
+
+  // 1. Layer mapping: raw velocity of each row at each record.
+  std::vector<double> still_interfaces(layers + 1);
+  for (std::size_t k = 0; k <= layers; ++k) {
+    still_interfaces[k] = boundary::sigma_to_z(header.sigma_interfaces[k], 0.0, station_depth_);
+  }
+  std::vector<double> raw(records * levels);
+  for (std::size_t n = 0; n < records; ++n) {
+    const double* u = &data.u[data.layer_index(n, options_.station, 0)];
+    const double* interfaces = options_.mapping == LayerMapping::sigma
+                                   ? &data.z_interface[data.interface_index(n, options_.station, 0)]
+                                   : still_interfaces.data();
+    for (std::size_t j = 0; j < levels; ++j) {
+      // Layer k holds z in [interfaces[k], interfaces[k+1]); below the bed the
+      // bottom layer, above the surface the top layer.
+      const double* upper = std::upper_bound(interfaces + 1, interfaces + layers, level_z_[j]);
+      raw[n * levels + j] = u[upper - (interfaces + 1)];
+    }
+  }
+
+  // 2. Vertical smoothing: Shepard-normalised weighted average over neighbouring rows.
+  double width = options_.smoothing_width;
+  if (width < 0.0) {
+    width = 0.0;
+    for (std::size_t k = 0; k < layers; ++k) width = std::max(width, still_interfaces[k + 1] - still_interfaces[k]);
+  }
+  options_.smoothing_width = width;
+  std::vector<double> smooth(records * levels);
+  if (width > 0.0) {
+    std::vector<double> weights(levels * levels);
+    for (std::size_t j = 0; j < levels; ++j) {
+      double total = 0.0;
+      for (std::size_t i = 0; i < levels; ++i) {
+        weights[j * levels + i] = wendland_c2_weight(std::abs(level_z_[j] - level_z_[i]), width);
+        total += weights[j * levels + i];
+      }
+      for (std::size_t i = 0; i < levels; ++i) weights[j * levels + i] /= total;
+    }
+    for (std::size_t n = 0; n < records; ++n) {
+      for (std::size_t j = 0; j < levels; ++j) {
+        double sum = 0.0;
+        for (std::size_t i = 0; i < levels; ++i) sum += weights[j * levels + i] * raw[n * levels + i];
+        smooth[n * levels + j] = sum;
+      }
+    }
+  } else {
+    smooth = raw;
+  }
+
+  // 3. Drift removal, per row, on the whole record (the filter may look before SPH time 0).
+  drift_window_ = 0.0;
+  if (options_.drift == DriftRemoval::running_mean) {
+    drift_window_ = options_.drift_window > 0.0 ? options_.drift_window
+                                                : 3.0 * mean_zero_crossing_period(file_time, eta, first_used);
+  }
+  const bool use_record_mean =
+      options_.drift == DriftRemoval::record_mean ||
+      (options_.drift == DriftRemoval::running_mean && drift_window_ <= 0.0);  // no periods found
+  if (options_.drift != DriftRemoval::none) {
+    std::vector<double> series(records), corrected(records);
+    for (std::size_t j = 0; j < levels; ++j) {
+      for (std::size_t n = 0; n < records; ++n) series[n] = smooth[n * levels + j];
+      const boundary::CumulativeIntegral velocity(file_time, [&](std::size_t n) { return series[n]; });
+      if (use_record_mean) {
+        // Mean over the part of the record the SPH run uses, [0, end].
+        const double mean = (velocity.at(file_time.back()) - velocity.at(0.0)) / file_time.back();
+        for (std::size_t n = 0; n < records; ++n) smooth[n * levels + j] -= mean;
+      } else {
+        // Centred box filter of width drift_window, shortened at the record's ends.
+        for (std::size_t n = 0; n < records; ++n) {
+          const double a = std::max(file_time.front(), file_time[n] - 0.5 * drift_window_);
+          const double b = std::min(file_time.back(), file_time[n] + 0.5 * drift_window_);
+          corrected[n] = series[n] - (velocity.at(b) - velocity.at(a)) / (b - a);
+        }
+        for (std::size_t n = 0; n < records; ++n) smooth[n * levels + j] = corrected[n];
+      }
+    }
+  }
+  if (use_record_mean && options_.drift == DriftRemoval::running_mean) options_.drift = DriftRemoval::record_mean;
+
+  // 4. The records the run uses, from SPH time 0 (a point inserted on the
+  // piecewise-linear velocity, so it changes nothing), ramped; per row the
+  // exact integral of that piecewise-linear velocity is the displacement.
+  std::vector<double> time{0.0};
+  for (std::size_t n = first_used + 1; n < records; ++n) time.push_back(file_time[n]);
+  end_time_ = time.back();
+  const double start_weight = (0.0 - file_time[first_used]) / (file_time[first_used + 1] - file_time[first_used]);
+  rows_.reserve(levels);
+  for (std::size_t j = 0; j < levels; ++j) {
+    rows_.emplace_back(time, [&](std::size_t m) {
+      const double factor = ramp_factor(time[m], options_.ramp_duration);
+      if (m > 0) return factor * smooth[(first_used + m) * levels + j];
+      const double a = smooth[first_used * levels + j], b = smooth[(first_used + 1) * levels + j];
+      return factor * (a + start_weight * (b - a));
+    });
+  }
+
+  // Extremes of the displacement (quadratic in time within each interval):
+  // at the records or where the linear velocity (difference) crosses zero.
+  auto extreme = [&](auto&& position, auto&& speed) {
+    double largest = 0.0;
+    for (std::size_t m = 0; m + 1 < time.size(); ++m) {
+      largest = std::max(largest, std::abs(position(time[m + 1])));
+      const double v0 = speed(time[m]), v1 = speed(time[m + 1]);
+      if (v0 * v1 < 0.0) largest = std::max(largest, std::abs(position(time[m] + v0 / (v0 - v1) * (time[m + 1] - time[m]))));
+    }
+    return largest;
+  };
+  for (std::size_t j = 0; j < levels; ++j) {
+    const auto& row = rows_[j];
+    max_excursion_ = std::max(
+        max_excursion_, extreme([&](double t) { return row.at(t); }, [&](double t) { return row.value_at(t); }));
+    if (j + 1 < levels) {
+      const auto& above = rows_[j + 1];
+      max_neighbour_separation_ = std::max(
+          max_neighbour_separation_, extreme([&](double t) { return above.at(t) - row.at(t); },
+                                             [&](double t) { return above.value_at(t) - row.value_at(t); }));
+    }
+  }
+}
+
+std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table, double particle_spacing,
+                                                          double lowest_particle_z) {
+  std::filesystem::path file = table.required_string("file");
+  if (file.is_relative()) file = std::filesystem::path(table.file_name()).parent_path() / file;
+  const boundary::BoundaryData data = boundary::read_file(file.string());
+
+  MovingBoundaryOptions options;
+  options.file_name = file.string();
+  options.particle_spacing = particle_spacing;
+  options.lowest_particle_z = lowest_particle_z;
+  if (table.has("station")) {
+    const std::string name = table.required_string("station");
+    const auto& stations = data.header.stations;
+    const auto it = std::find_if(stations.begin(), stations.end(), [&](const auto& s) { return s.name == name; });
+    if (it == stations.end()) {
+      std::string names;
+      for (const auto& s : stations) names += (names.empty() ? "" : ", ") + s.name;
+      table.fail("station", "a station of " + options.file_name + " (" + names + "), got '" + name + "'");
+    }
+    options.station = static_cast<std::size_t>(it - stations.begin());
+  }
+  options.particle_layers = static_cast<int>(table.integer("layers", 3, 1, 20));
+  options.margin = table.optional_number("margin", Range::non_negative()).value_or(-1.0);
+  options.mapping = table.choice("mapping", "sigma", {"sigma", "still_water"}) == "sigma" ? LayerMapping::sigma
+                                                                                           : LayerMapping::still_water;
+  options.smoothing_width = table.optional_number("smoothing_width", Range::non_negative()).value_or(-1.0);
+  const std::string drift = table.choice("drift", "running_mean", {"running_mean", "record_mean", "none"});
+  options.drift = drift == "running_mean"  ? DriftRemoval::running_mean
+                  : drift == "record_mean" ? DriftRemoval::record_mean
+                                           : DriftRemoval::none;
+  options.drift_window = table.optional_number("drift_window", Range::positive()).value_or(-1.0);
+  options.time_offset = table.number("time_offset", 0.0, Range::non_negative());
+  options.ramp_duration = table.number("ramp_duration", 0.0, Range::non_negative());
+  return std::make_unique<MovingBoundary>(data, options);
+}
+
+void MovingBoundary::check_against_domain(double bed_z_at_mb, double domain_x_min, double domain_x_max,
+                                          double run_duration) const {
+  const std::string& file = options_.file_name;
+  const double dp = options_.particle_spacing;
+  const std::string station = " (station '" + station_name_ + "')";
+  if (std::abs(-station_depth_ - bed_z_at_mb) > 0.5 * dp) {
+    throw InputError(input_message(
+        file, "station_depth" + station,
+        "the still-water depth " + format_number(station_depth_) + " m to match the SPH bed at the moving boundary (z = " +
+            format_number(bed_z_at_mb) + " m) within dp/2 = " + format_number(0.5 * dp) + " m"));
+  }
+  const double column_back = station_x_ - (options_.particle_layers - 1) * dp - max_excursion_;
+  if (station_x_ < domain_x_min || station_x_ > domain_x_max || column_back < domain_x_min) {
+    throw InputError(input_message(
+        file, "station_x" + station,
+        "x = " + format_number(station_x_) + " m inside the SPH domain [" + format_number(domain_x_min) + ", " +
+            format_number(domain_x_max) + "] m, with room behind it for " + std::to_string(options_.particle_layers) +
+            " particle columns and the largest excursion " + format_number(max_excursion_) + " m"));
+  }
+  if (run_duration > end_time_ * (1.0 + 1e-12)) {
+    throw InputError(input_message(file, "time",
+                                   "a record covering the SPH run of " + format_number(run_duration) +
+                                       " s from the time offset " + format_number(options_.time_offset) +
+                                       " s; it covers only " + format_number(end_time_) + " s"));
+  }
+}
+
+std::vector<std::array<double, 2>> MovingBoundary::rest_positions() const {
+  std::vector<std::array<double, 2>> positions;
+  positions.reserve(level_z_.size() * static_cast<std::size_t>(options_.particle_layers));
+  for (int column = 0; column < options_.particle_layers; ++column) {
+    for (const double z : level_z_) positions.push_back({station_x_ - column * options_.particle_spacing, z});
+  }
+  return positions;
+}
+
+void MovingBoundary::check_time(double t) const {
+  if (!(t >= 0.0 && t <= end_time_)) {
+    throw std::out_of_range("moving boundary: time " + format_number(t) + " s outside the record [0, " +
+                            format_number(end_time_) + "] s of " + options_.file_name);
+  }
+}
+
+double MovingBoundary::velocity(std::size_t level, double t) const {
+  check_time(t);
+  return rows_[level].value_at(t);
+}
+
+double MovingBoundary::displacement(std::size_t level, double t) const {
+  check_time(t);
+  return rows_[level].at(t);
+}
+
+std::size_t MovingBoundary::level_of(double rest_z) const {
+  const double dp = options_.particle_spacing;
+  const long j = std::lround((rest_z - level_z_.front()) / dp);
+  if (j < 0 || static_cast<std::size_t>(j) >= level_z_.size() || std::abs(level_z_[j] - rest_z) > 1e-6 * dp) {
+    throw std::invalid_argument("moving boundary: a particle at z = " + format_number(rest_z) +
+                                " m is not on a row of the MB column");
+  }
+  return static_cast<std::size_t>(j);
+}
+
+void MovingBoundary::evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z, double* x,
+                              double* z, double* vx, double* vz) {
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t level = level_of(rest_z[i]);
+    x[i] = rest_x[i] + displacement(level, t);
+    z[i] = rest_z[i];
+    vx[i] = velocity(level, t);
+    vz[i] = 0.0;
+  }
+}
+
+std::string MovingBoundary::describe() const {
+  const double dp = options_.particle_spacing;
+  std::ostringstream out;
+  out.precision(4);
+  out << "moving boundary: " << options_.file_name << " station '" << station_name_ << "' (x " << station_x_
+      << " m, depth " << station_depth_ << " m), " << level_z_.size() << " rows x " << options_.particle_layers
+      << " columns, mapping " << (options_.mapping == LayerMapping::sigma ? "sigma" : "still_water")
+      << ", smoothing " << options_.smoothing_width << " m, drift ";
+  switch (options_.drift) {
+    case DriftRemoval::none: out << "kept"; break;
+    case DriftRemoval::record_mean: out << "record mean removed"; break;
+    case DriftRemoval::running_mean: out << "running mean over " << drift_window_ << " s removed"; break;
+  }
+  out << ", max excursion " << max_excursion_ << " m (" << max_excursion_ / dp << " dp), max row separation "
+      << max_neighbour_separation_ << " m";
+  return out.str();
+}
+
+}  // namespace hycoast::sph

@@ -1,0 +1,328 @@
+// The moving boundary on synthetic boundary data built in memory: exact
+// displacement for velocities the file's linear time interpolation represents
+// exactly, the linear-theory velocity profile, bounded drift over 50 periods,
+// rows that never tear apart, and the checks made before any particle moves.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "hycoast/boundary_file.hpp"
+#include "hycoast/input_error.hpp"
+#include "hycoast/sph/moving_boundary.hpp"
+
+namespace {
+
+using hycoast::InputError;
+using hycoast::boundary::BoundaryData;
+using hycoast::sph::DriftRemoval;
+using hycoast::sph::LayerMapping;
+using hycoast::sph::MovingBoundary;
+using hycoast::sph::MovingBoundaryOptions;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kGravity = 9.81;
+
+// Layer-mean velocity of layer [z_low, z_high] at time t, given the surface elevation.
+using LayerVelocity = std::function<double(double t, double z_low, double z_high)>;
+
+// One station at x = 10 m, depth `depth`, K equal sigma layers, records every dt.
+BoundaryData make_data(double depth, int layers, double duration, double dt,
+                       const std::function<double(double)>& eta, const LayerVelocity& u) {
+  BoundaryData data;
+  data.header.stations = {{"mb", 10.0, 0.0, depth}};
+  for (int k = 0; k <= layers; ++k) data.header.sigma_interfaces.push_back(-1.0 + static_cast<double>(k) / layers);
+  data.header.bed_x = {0.0, 20.0};
+  data.header.bed_z = {-depth, -depth};
+  const int records = static_cast<int>(std::lround(duration / dt)) + 1;
+  for (int n = 0; n < records; ++n) {
+    const double t = n * dt;
+    const double e = eta(t);
+    data.time.push_back(t);
+    data.eta.push_back(e);
+    std::vector<double> z(layers + 1);
+    for (int k = 0; k <= layers; ++k) {
+      z[k] = hycoast::boundary::sigma_to_z(data.header.sigma_interfaces[k], e, depth);
+      data.z_interface.push_back(z[k]);
+      data.w.push_back(0.0);
+    }
+    for (int k = 0; k < layers; ++k) data.u.push_back(u(t, z[k], z[k + 1]));
+  }
+  return data;
+}
+
+MovingBoundaryOptions options_for(double dp, double depth) {
+  MovingBoundaryOptions options;
+  options.file_name = "synthetic.nc";
+  options.particle_spacing = dp;
+  options.lowest_particle_z = -depth + 0.5 * dp;
+  return options;
+}
+
+// Exact linear dispersion relation omega^2 = g k tanh(k d), by Newton.
+double wavenumber(double omega, double depth) {
+  double k = omega * omega / kGravity;
+  for (int i = 0; i < 50; ++i) {
+    const double f = kGravity * k * std::tanh(k * depth) - omega * omega;
+    const double df = kGravity * std::tanh(k * depth) + kGravity * k * depth / std::pow(std::cosh(k * depth), 2);
+    k -= f / df;
+  }
+  return k;
+}
+
+// A linear regular wave at the station (x = 0 phase): the lab flume of issue 5.
+struct LinearWave {
+  double depth = 0.4, height = 0.04, period = 1.5;
+  double omega() const { return 2.0 * kPi / period; }
+  double k() const { return wavenumber(omega(), depth); }
+  double eta(double t) const { return 0.5 * height * std::cos(omega() * t); }
+  // u(z, t) = a omega cosh(k(z + d)) / sinh(k d) cos(omega t)
+  double u(double t, double z) const {
+    return 0.5 * height * omega() * std::cosh(k() * (z + depth)) / std::sinh(k() * depth) * std::cos(omega() * t);
+  }
+  double layer_mean(double t, double z_low, double z_high) const {
+    const double kk = k();
+    return 0.5 * height * omega() / std::sinh(kk * depth) *
+           (std::sinh(kk * (z_high + depth)) - std::sinh(kk * (z_low + depth))) / (kk * (z_high - z_low)) *
+           std::cos(omega() * t);
+  }
+};
+
+TEST(MovingBoundary, UniformVelocityGivesExactDisplacement) {
+  const double depth = 0.4, dp = 0.02, u0 = 0.13;
+  const BoundaryData data = make_data(depth, 4, 20.0, 0.05, [](double) { return 0.0; },
+                                      [&](double, double, double) { return u0; });
+  auto options = options_for(dp, depth);
+  options.drift = DriftRemoval::none;
+  options.margin = 0.04;
+  MovingBoundary mb(data, options);
+  EXPECT_DOUBLE_EQ(mb.end_time(), 20.0);
+  for (double t : {0.0, 0.013, 1.0, 7.777, 19.99, 20.0}) {
+    for (std::size_t j = 0; j < mb.level_count(); ++j) {
+      ASSERT_NEAR(mb.displacement(j, t), u0 * t, 1e-12) << "row " << j << " t " << t;
+      ASSERT_NEAR(mb.velocity(j, t), u0, 1e-13);
+    }
+  }
+  EXPECT_NEAR(mb.max_neighbour_separation(), 0.0, 1e-12);
+  EXPECT_NEAR(mb.max_excursion(), u0 * 20.0, 1e-10);
+  // Rows from the lowest particle to at least the margin above the highest crest.
+  EXPECT_NEAR(mb.level_z(0), -depth + 0.5 * dp, 1e-15);
+  EXPECT_GE(mb.level_z(mb.level_count() - 1), 0.04 - dp);
+  EXPECT_LT(mb.level_z(mb.level_count() - 1), 0.04 + 1e-9);
+}
+
+TEST(MovingBoundary, LinearInTimeVelocityWithOffsetIsIntegratedExactly) {
+  // u = a + b t (file time) is what linear interpolation between records
+  // represents exactly, so the displacement must be exact, not a sum.
+  const double depth = 0.5, dp = 0.025, a = -0.05, b = 0.01, offset = 3.3;
+  const BoundaryData data = make_data(depth, 3, 12.0, 0.1, [](double) { return 0.0; },
+                                      [&](double t, double, double) { return a + b * t; });
+  auto options = options_for(dp, depth);
+  options.drift = DriftRemoval::none;
+  options.time_offset = offset;
+  MovingBoundary mb(data, options);
+  EXPECT_NEAR(mb.end_time(), 12.0 - offset, 1e-12);
+  for (double t : {0.0, 0.05, 0.71, 4.0, 8.69}) {
+    const double exact = a * t + 0.5 * b * ((offset + t) * (offset + t) - offset * offset);
+    EXPECT_NEAR(mb.displacement(0, t), exact, 1e-12) << t;
+    EXPECT_NEAR(mb.velocity(3, t), a + b * (offset + t), 1e-12) << t;
+  }
+  EXPECT_THROW(mb.displacement(0, mb.end_time() * 1.001), std::out_of_range);
+}
+
+TEST(MovingBoundary, DisplacementIsTheIntegralOfTheVelocity) {
+  const LinearWave wave;
+  const BoundaryData data = make_data(wave.depth, 8, 15.0, 0.05, [&](double t) { return wave.eta(t); },
+                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  MovingBoundary mb(data, options_for(0.02, wave.depth));
+  // Central differences of the displacement reproduce the velocity (to the
+  // O(h^2) error of the difference of a piecewise quadratic: tiny at h = 1e-5).
+  for (double t : {0.3137, 2.2121, 7.41, 11.0234}) {  // inside intervals: the acceleration jumps at records
+    for (std::size_t j : {std::size_t{0}, mb.level_count() / 2, mb.level_count() - 1}) {
+      const double h = 1e-5;
+      const double derivative = (mb.displacement(j, t + h) - mb.displacement(j, t - h)) / (2 * h);
+      EXPECT_NEAR(derivative, mb.velocity(j, t), 1e-8);
+    }
+  }
+}
+
+// Largest error of the MB row velocities against linear theory under crests
+// and troughs, relative to the surface velocity amplitude.
+double linear_profile_error(LayerMapping mapping) {
+  const LinearWave wave;
+  const double dp = wave.depth / 20.0;
+  const BoundaryData data = make_data(wave.depth, 8, 30.0, 0.02, [&](double t) { return wave.eta(t); },
+                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  auto options = options_for(dp, wave.depth);
+  options.mapping = mapping;
+  MovingBoundary mb(data, options);
+  const double surface_amplitude = wave.u(0.0, 0.0);
+  double worst = 0.0;
+  for (double t : {15.0, 15.75, 16.5, 17.25}) {  // crests and troughs after the drift filter settles
+    for (std::size_t j = 0; j < mb.level_count(); ++j) {
+      const double z = mb.level_z(j);
+      if (z > -0.5 * wave.height) continue;  // below the trough: theory is unambiguous there
+      worst = std::max(worst, std::abs(mb.velocity(j, t) - wave.u(t, z)) / surface_amplitude);
+    }
+  }
+  return worst;
+}
+
+TEST(MovingBoundary, LayerVelocitiesGiveTheLinearTheoryProfile) {
+  const LinearWave wave;
+  // Sigma mapping: only the layer-mean discretisation (8 layers) and the
+  // smoothing remain, both second order in k dz; measured 1.4%.
+  const double sigma_error = linear_profile_error(LayerMapping::sigma);
+  EXPECT_LT(sigma_error, 0.025);
+  // Still-water mapping ignores the stretching of the layers by eta: a first-
+  // order error, at most du/dz * eta / u = k a; measured 3.6%. Sigma is better.
+  const double still_water_error = linear_profile_error(LayerMapping::still_water);
+  EXPECT_LT(still_water_error, wave.k() * 0.5 * wave.height);
+  EXPECT_GT(still_water_error, sigma_error);
+  RecordProperty("sigma_error", std::to_string(sigma_error));
+  RecordProperty("still_water_error", std::to_string(still_water_error));
+}
+
+// A wave carrying a mean current (positive near the surface, negative below:
+// a Stokes-drift/return-flow pair) that also grows slowly: without drift
+// control the MB wanders off; with it, it stays within the wave's own stroke
+// plus 2 dp over 50 periods.
+BoundaryData drifting_wave(const LinearWave& wave, double periods) {
+  return make_data(wave.depth, 8, periods * wave.period, 0.03, [&](double t) { return wave.eta(t); },
+                   [&](double t, double lo, double hi) {
+                     const double zc = 0.5 * (lo + hi);
+                     const double mean_current = 0.01 * (1.0 + 0.5 * t / (periods * wave.period)) *
+                                                 std::cos(kPi * (zc + wave.depth) / wave.depth);
+                     return wave.layer_mean(t, lo, hi) + mean_current;
+                   });
+}
+
+TEST(MovingBoundary, DriftStaysBoundedOverFiftyPeriods) {
+  const LinearWave wave;
+  const double dp = wave.depth / 20.0;
+  const BoundaryData data = drifting_wave(wave, 50.0);
+  // Largest stroke of linear theory: a cosh(k(z+d))/sinh(kd) at the surface.
+  const double stroke = 0.5 * wave.height / std::tanh(wave.k() * wave.depth);
+
+  auto options = options_for(dp, wave.depth);
+  options.drift = DriftRemoval::none;
+  const MovingBoundary free(data, options);
+  EXPECT_GT(free.max_excursion(), stroke + 20.0 * dp) << "the test wave must drift without control";
+
+  for (DriftRemoval drift : {DriftRemoval::running_mean, DriftRemoval::record_mean}) {
+    options.drift = drift;
+    const MovingBoundary mb(data, options);
+    if (drift == DriftRemoval::running_mean) {
+      EXPECT_NEAR(mb.drift_window(), 3.0 * wave.period, 0.01 * wave.period);
+      EXPECT_LT(mb.max_excursion(), stroke + 2.0 * dp) << mb.describe();
+    } else {
+      // The record mean cannot follow the slow growth: bounded, but looser.
+      EXPECT_LT(mb.max_excursion(), stroke + 0.5 * 0.01 * 0.5 * 50.0 * wave.period) << mb.describe();
+    }
+    // Mean position of every row over the last 10 periods stays within 2 dp of rest.
+    for (std::size_t j = 0; j < mb.level_count() && drift == DriftRemoval::running_mean; ++j) {
+      double mean = 0.0;
+      const int samples = 1000;
+      for (int i = 0; i < samples; ++i) mean += mb.displacement(j, mb.end_time() - 10.0 * wave.period * i / samples);
+      EXPECT_LT(std::abs(mean / samples), 2.0 * dp) << "row " << j;
+    }
+  }
+}
+
+TEST(MovingBoundary, SmoothedRowsNeverTearApart) {
+  const LinearWave wave;
+  const double dp = wave.depth / 20.0;
+  const BoundaryData data = drifting_wave(wave, 50.0);
+  auto options = options_for(dp, wave.depth);
+  options.smoothing_width = 0.0;
+  const MovingBoundary raw(data, options);
+  options.smoothing_width = -1.0;  // default: one layer thickness
+  const MovingBoundary smooth(data, options);
+  // The physical shear between rows dp apart: d(stroke)/dz * dp <= k * stroke * dp.
+  const double stroke = 0.5 * wave.height / std::tanh(wave.k() * wave.depth);
+  const double physical = wave.k() * stroke * dp;
+  EXPECT_LT(smooth.max_neighbour_separation(), 2.0 * physical) << smooth.describe();
+  EXPECT_LT(smooth.max_neighbour_separation(), 0.1 * dp);
+  EXPECT_LT(smooth.max_neighbour_separation(), raw.max_neighbour_separation());
+}
+
+TEST(MovingBoundary, RampStartsAtRestAndShiftsTheStrokeByHalfTheRamp) {
+  const double depth = 0.4, dp = 0.02, u0 = 0.1, ramp = 2.0;
+  const BoundaryData data = make_data(depth, 2, 10.0, 0.001, [](double) { return 0.0; },
+                                      [&](double, double, double) { return u0; });
+  auto options = options_for(dp, depth);
+  options.drift = DriftRemoval::none;
+  options.ramp_duration = ramp;
+  const MovingBoundary mb(data, options);
+  EXPECT_EQ(mb.velocity(0, 0.0), 0.0);
+  EXPECT_NEAR(mb.velocity(0, 1.0), 0.5 * u0, 1e-6);
+  // Integral of the half-cosine ramp is ramp/2 (to the O(dt^2) of sampling it at records).
+  EXPECT_NEAR(mb.displacement(0, 8.0), u0 * (8.0 - 0.5 * ramp), 1e-6);
+}
+
+TEST(MovingBoundary, EvaluateMovesParticlesHorizontallyOnly) {
+  const LinearWave wave;
+  const double dp = 0.02;
+  const BoundaryData data = make_data(wave.depth, 8, 10.0, 0.05, [&](double t) { return wave.eta(t); },
+                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  auto options = options_for(dp, wave.depth);
+  options.particle_layers = 3;
+  MovingBoundary mb(data, options);
+  const auto rest = mb.rest_positions();
+  ASSERT_EQ(rest.size(), 3 * mb.level_count());
+  std::vector<double> rx, rz, x(rest.size()), z(rest.size()), vx(rest.size()), vz(rest.size());
+  for (const auto& p : rest) {
+    rx.push_back(p[0]);
+    rz.push_back(p[1]);
+    EXPECT_LE(p[0], 10.0 + 1e-12);  // the column lies behind the station, fluid at larger x
+    EXPECT_GE(p[0], 10.0 - 2 * dp - 1e-12);
+  }
+  mb.evaluate(4.2, rest.size(), rx.data(), rz.data(), x.data(), z.data(), vx.data(), vz.data());
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const std::size_t row = i % mb.level_count();
+    EXPECT_DOUBLE_EQ(z[i], rz[i]);
+    EXPECT_EQ(vz[i], 0.0);
+    EXPECT_DOUBLE_EQ(x[i], rx[i] + mb.displacement(row, 4.2));
+    EXPECT_DOUBLE_EQ(vx[i], mb.velocity(row, 4.2));
+  }
+  const double off_row = rz[0] + 0.3 * dp;
+  EXPECT_THROW(mb.evaluate(1.0, 1, rx.data(), &off_row, x.data(), z.data(), vx.data(), vz.data()),
+               std::invalid_argument);
+}
+
+// The checks before any particle moves name the file and the field.
+void expect_input_error(const std::function<void()>& action, const std::string& field) {
+  try {
+    action();
+    FAIL() << "no InputError for " << field;
+  } catch (const InputError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("synthetic.nc"), std::string::npos) << message;
+    EXPECT_NE(message.find(field), std::string::npos) << message;
+  }
+}
+
+TEST(MovingBoundary, RefusesMismatchedDomainBeforeAnyParticleMoves) {
+  const LinearWave wave;
+  const double dp = 0.02;
+  const BoundaryData data = make_data(wave.depth, 4, 30.0, 0.05, [&](double t) { return wave.eta(t); },
+                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  auto options = options_for(dp, wave.depth);
+  options.time_offset = 5.0;
+  const MovingBoundary mb(data, options);
+  EXPECT_NO_THROW(mb.check_against_domain(-0.4 + 0.4 * dp, 0.0, 40.0, 25.0));
+  expect_input_error([&] { mb.check_against_domain(-0.4 - 0.6 * dp, 0.0, 40.0, 20.0); }, "station_depth");
+  expect_input_error([&] { mb.check_against_domain(-0.4, 11.0, 40.0, 20.0); }, "station_x");
+  expect_input_error([&] { mb.check_against_domain(-0.4, 0.0, 9.0, 20.0); }, "station_x");
+  expect_input_error([&] { mb.check_against_domain(-0.4, 10.0 - dp, 40.0, 20.0); }, "station_x");  // no room behind
+  expect_input_error([&] { mb.check_against_domain(-0.4, 0.0, 40.0, 25.5); }, "time");
+  options.time_offset = 30.0;
+  expect_input_error([&] { MovingBoundary(data, options); }, "time_offset");
+  options.time_offset = 0.0;
+  options.station = 1;
+  expect_input_error([&] { MovingBoundary(data, options); }, "station");
+}
+
+}  // namespace
