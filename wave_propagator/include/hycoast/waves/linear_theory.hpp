@@ -1,0 +1,36 @@
+// Small formulas of linear (Airy) wave theory shared by the incident signals and
+// the analysis: one formula, one place. Callable from host and device code.
+#pragma once
+
+#include <cmath>
+
+#ifndef HYCOAST_HOST_DEVICE
+#if defined(__CUDACC__)
+#define HYCOAST_HOST_DEVICE __host__ __device__
+#else
+#define HYCOAST_HOST_DEVICE
+#endif
+#endif
+
+namespace hycoast::waves {
+
+// cosh(k (z + d)) / sinh(k d), the linear horizontal-velocity profile per unit
+// amplitude and frequency (Dean & Dalrymple 1991, eq. 4.11 with the dispersion
+// relation), for -d <= z <= 0. Written with exponentials so that deep-water
+// components (k d >> 1) neither overflow nor lose precision.
+HYCOAST_HOST_DEVICE inline double velocity_profile(double wavenumber, double depth, double z) {
+  const double kd = wavenumber * depth;
+  const double decay = std::exp(wavenumber * z);                 // e^{k z}, z <= 0
+  const double bed = std::exp(-2.0 * wavenumber * (z + depth));  // e^{-2 k (z + d)}
+  const double deep = std::exp(-2.0 * kd);                       // e^{-2 k d}
+  // cosh(k(z+d))/sinh(kd) = e^{kz} (1 + e^{-2k(z+d)}) / (1 - e^{-2kd})
+  if (kd < 1e-6) return 1.0 / kd;  // shallow-water limit 1/(k d) (uniform profile)
+  return decay * (1.0 + bed) / (1.0 - deep);
+}
+
+// Wheeler (1970) stretching: the elevation z in [-d, eta] mapped to [-d, 0].
+HYCOAST_HOST_DEVICE inline double wheeler_stretched(double z, double eta, double depth) {
+  return depth * (z - eta) / (depth + eta);
+}
+
+}  // namespace hycoast::waves
