@@ -22,6 +22,12 @@ namespace hycoast::boundary {
 inline constexpr int kFormatVersion = 1;
 inline constexpr int kOldestReadableVersion = 1;
 
+// Units of the time coordinate of every hycoast NetCDF file (boundary files
+// and gauges). CF needs a reference date; simulated time is relative, so t = 0
+// (the start of the simulation) is dated at this nominal epoch. Values are
+// seconds since the start; xarray decodes them to datetime64 from 2000-01-01.
+inline constexpr const char* kTimeUnits = "seconds since 2000-01-01 00:00:00";
+
 struct Station {
   std::string name;
   double x = 0.0;      // m, along the flume
@@ -80,11 +86,31 @@ struct BoundaryData {
   std::vector<double> z_interface;  // [t][s][k']
 
   std::size_t time_count() const { return time.size(); }
+
+  // Element access in the time-major layout above (k' = interface index).
+  double eta_at(std::size_t t, std::size_t s) const { return eta[t * header.station_count() + s]; }
+  double u_at(std::size_t t, std::size_t s, std::size_t k) const { return u[layer_index(t, s, k)]; }
+  double v_at(std::size_t t, std::size_t s, std::size_t k) const { return v[layer_index(t, s, k)]; }
+  double w_at(std::size_t t, std::size_t s, std::size_t kk) const { return w[interface_index(t, s, kk)]; }
+  double z_interface_at(std::size_t t, std::size_t s, std::size_t kk) const {
+    return z_interface[interface_index(t, s, kk)];
+  }
+  std::size_t layer_index(std::size_t t, std::size_t s, std::size_t k) const {
+    return (t * header.station_count() + s) * header.layer_count() + k;
+  }
+  std::size_t interface_index(std::size_t t, std::size_t s, std::size_t kk) const {
+    return (t * header.station_count() + s) * (header.layer_count() + 1) + kk;
+  }
 };
 
 // Streaming, atomic writer: records go to FILE.partial.PID; close() validates
-// the count, closes and renames it to FILE. Destroying a writer that was not
-// closed removes the partial file. Chunked along time for streaming speed.
+// the count, closes, syncs and renames it to FILE. Destroying a writer that was
+// not closed removes the partial file. Records are buffered and written in
+// whole chunks along time (about 4 MiB each) for streaming speed.
+// The header is checked in the constructor (std::invalid_argument naming the
+// field); append() checks each record like the reader does: wrong sizes or
+// non-increasing time -> std::invalid_argument, NaN/inf or interfaces out of
+// order -> hycoast::NumericalError (the run that produced it went wrong).
 class BoundaryWriter {
  public:
   BoundaryWriter(const std::string& path, const Header& header);
@@ -122,6 +148,19 @@ struct StationSample {
 };
 // Throws std::out_of_range if t lies outside [time.front(), time.back()].
 StationSample sample(const BoundaryData& data, std::size_t station, double t);
+// The same, into an existing sample (no allocation once sized): for every step.
+void sample(const BoundaryData& data, std::size_t station, double t, StationSample& out);
+
+// Where t lies in a strictly increasing `time`: the value of the linear
+// interpolant is (1 - weight) * v[index] + weight * v[index + 1], with
+// index + 1 < time.size() and weight in [0, 1]. O(log n). Throws
+// std::out_of_range if t lies outside [time.front(), time.back()] or fewer
+// than two times are given.
+struct TimeInterval {
+  std::size_t index = 0;
+  double weight = 0.0;
+};
+TimeInterval locate_time(const std::vector<double>& time, double t);
 
 // z of interface k' at surface elevation eta over still-water depth `depth`.
 inline double sigma_to_z(double sigma, double eta, double depth) { return eta + sigma * (depth + eta); }
@@ -133,8 +172,23 @@ std::size_t layer_of_sigma(const std::vector<double>& sigma_interfaces, double s
 // Exact time integral of the piecewise-linear interpolant of a series given
 // at `time`, from time[0] to t: the displacement that is consistent with
 // sample()'s interpolation of the velocity. `series(i)` returns value i.
+// O(n) per call; for a call every time step use CumulativeIntegral.
 template <class Series>
 double integrate_linear(const std::vector<double>& time, Series series, double t);
+
+// The same integral with the trapezoid sums precomputed once: at(t) is
+// O(log n) and equals integrate_linear(time, series, t) (to rounding).
+class CumulativeIntegral {
+ public:
+  CumulativeIntegral() = default;
+  template <class Series>
+  CumulativeIntegral(std::vector<double> time, Series series);
+  double at(double t) const;  // throws std::out_of_range outside [time.front(), time.back()]
+  double value_at(double t) const;  // the interpolated series itself at t
+
+ private:
+  std::vector<double> time_, values_, cumulative_;
+};
 
 }  // namespace hycoast::boundary
 

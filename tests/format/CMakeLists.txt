@@ -1,0 +1,5 @@
+# Tests of the boundary-file format and the shared I/O pieces (label: format;
+# bad-input tests also: robustness). All of them together run in a few seconds.
+hycoast_add_gtest(test_format_boundary LABELS format
+  SOURCES test_boundary_roundtrip.cpp TIMEOUT 120)
+add_dependencies(test_format_boundary boundary_info)
