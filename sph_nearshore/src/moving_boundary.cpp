@@ -32,23 +32,30 @@ double ramp_factor(double t, double duration) {
 }
 
 // Mean period between zero up-crossings of eta (about its mean) over the
-// records [first, end); 0 if fewer than two up-crossings. Only sets the width
-// of the drift filter, so the crossing times are found by linear interpolation.
+// records [first, end); 0 if fewer than two up-crossings. An up-crossing counts
+// only once eta has been below -0.1 of its standard deviation since the last
+// one, so the still water before the waves arrive adds no spurious crossings.
+// Only sets the width of the drift filter.
 double mean_zero_crossing_period(const std::vector<double>& time, const std::vector<double>& eta,
                                  std::size_t first) {
   const std::size_t end = time.size();
-  double mean = 0.0;
+  double mean = 0.0, variance = 0.0;
   for (std::size_t n = first; n < end; ++n) mean += eta[n];
   mean /= static_cast<double>(end - first);
+  for (std::size_t n = first; n < end; ++n) variance += (eta[n] - mean) * (eta[n] - mean);
+  const double band = 0.1 * std::sqrt(variance / static_cast<double>(end - first));
   double first_crossing = 0.0, last_crossing = 0.0;
   std::size_t crossings = 0;
+  bool armed = false;  // eta went below -band since the last crossing
   for (std::size_t n = first + 1; n < end; ++n) {
     const double a = eta[n - 1] - mean, b = eta[n] - mean;
-    if (a < 0.0 && b >= 0.0) {
+    if (a < -band) armed = true;
+    if (armed && a < 0.0 && b >= 0.0) {
       const double t = time[n - 1] + (time[n] - time[n - 1]) * (-a) / (b - a);
       if (crossings == 0) first_crossing = t;
       last_crossing = t;
       ++crossings;
+      armed = false;
     }
   }
   if (crossings < 2) return 0.0;

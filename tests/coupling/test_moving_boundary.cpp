@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hycoast/boundary_file.hpp"
+#include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/moving_boundary.hpp"
 
@@ -323,6 +324,60 @@ TEST(MovingBoundary, RefusesMismatchedDomainBeforeAnyParticleMoves) {
   options.time_offset = 0.0;
   options.station = 1;
   expect_input_error([&] { MovingBoundary(data, options); }, "station");
+}
+
+}  // namespace
+
+namespace {
+
+// The [moving_boundary] table of an SPH case file, reading a real boundary file.
+TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
+  const LinearWave wave;
+  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
+                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  // Two stations: the second one is the MB.
+  data.header.stations.push_back({"far", 12.0, 0.0, wave.depth});
+  const std::size_t layers = data.header.layer_count();
+  std::vector<double> eta, u, w, z;
+  for (std::size_t n = 0; n < data.time_count(); ++n) {
+    for (int s = 0; s < 2; ++s) {
+      eta.push_back(data.eta[n]);
+      for (std::size_t k = 0; k < layers; ++k) u.push_back(s == 0 ? data.u[n * layers + k] : 0.5);
+      for (std::size_t k = 0; k <= layers; ++k) {
+        w.push_back(0.0);
+        z.push_back(data.z_interface[n * (layers + 1) + k]);
+      }
+    }
+  }
+  data.eta = eta;
+  data.u = u;
+  data.w = w;
+  data.z_interface = z;
+  data.header.provenance.title = "synthetic";
+  data.header.provenance.output_interval = 0.05;
+  const std::string path = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/from_case.nc";
+  hycoast::boundary::write_file(path, data);
+
+  auto case_file = hycoast::CaseFile::from_string(
+      "[moving_boundary]\nfile = '" + path +
+          "'\nstation = 'far'\nmapping = 'still_water'\ndrift = 'none'\nlayers = 2\n",
+      "case.toml");
+  const auto mb = MovingBoundary::from_case(case_file->root().table("moving_boundary"), 0.02, -wave.depth + 0.01);
+  case_file->finish();
+  EXPECT_DOUBLE_EQ(mb->station_x(), 12.0);
+  EXPECT_NEAR(mb->displacement(0, 4.0), 0.5 * 4.0, 1e-12);
+  EXPECT_EQ(mb->rest_positions().size(), 2 * mb->level_count());
+  EXPECT_NE(mb->describe().find("still_water"), std::string::npos);
+
+  auto bad = hycoast::CaseFile::from_string("[moving_boundary]\nfile = '" + path + "'\nstation = 'nowhere'\n",
+                                            "bad.toml");
+  try {
+    MovingBoundary::from_case(bad->root().table("moving_boundary"), 0.02, -wave.depth + 0.01);
+    FAIL() << "unknown station accepted";
+  } catch (const InputError& error) {
+    EXPECT_NE(std::string(error.what()).find("moving_boundary.station"), std::string::npos) << error.what();
+    EXPECT_NE(std::string(error.what()).find("far"), std::string::npos) << error.what();
+  }
 }
 
 }  // namespace
