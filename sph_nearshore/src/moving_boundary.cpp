@@ -113,11 +113,11 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
   // Rows of particles from the lowest one to above the highest crest plus the margin.
   const double margin = options_.margin >= 0.0 ? options_.margin : std::max(eta_max - eta_min, 4.0 * dp);
   const double top = eta_max + margin;
-  if (options_.lowest_particle_z < -station_depth_ - dp || options_.lowest_particle_z >= eta_min) {
+  if (options_.lowest_particle_z >= eta_min) {
     throw InputError(input_message(file, "station_depth",
-                                   "the lowest MB particle (z = " + format_number(options_.lowest_particle_z) +
-                                       " m) between the bed (z = " + format_number(-station_depth_) +
-                                       " m) and the lowest trough"));
+                                   "the lowest MB particle row (z = " + format_number(options_.lowest_particle_z) +
+                                       " m, from the SPH bed) below the lowest trough (z = " + format_number(eta_min) +
+                                       " m)"));
   }
   for (double z = options_.lowest_particle_z; z <= top + 1e-9 * dp; z += dp) level_z_.push_back(z);
   const std::size_t levels = level_z_.size();
@@ -243,7 +243,8 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
 }
 
 std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table, double particle_spacing,
-                                                          double lowest_particle_z) {
+                                                          int boundary_layers,
+                                                          const std::function<double(double)>& bed_z_at) {
   std::filesystem::path file = table.required_string("file");
   if (file.is_relative()) file = std::filesystem::path(table.file_name()).parent_path() / file;
   const boundary::BoundaryData data = boundary::read_file(file.string());
@@ -251,7 +252,6 @@ std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table
   MovingBoundaryOptions options;
   options.file_name = file.string();
   options.particle_spacing = particle_spacing;
-  options.lowest_particle_z = lowest_particle_z;
   if (table.has("station")) {
     const std::string name = table.required_string("station");
     const auto& stations = data.header.stations;
@@ -263,7 +263,8 @@ std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table
     }
     options.station = static_cast<std::size_t>(it - stations.begin());
   }
-  options.particle_layers = static_cast<int>(table.integer("layers", 3, 1, 20));
+  options.particle_layers = static_cast<int>(table.integer("layers", boundary_layers, 1, 20));
+  options.lowest_particle_z = bed_z_at(data.header.stations[options.station].x) + 0.5 * particle_spacing;
   options.margin = table.optional_number("margin", Range::non_negative()).value_or(-1.0);
   options.mapping = table.choice("mapping", "sigma", {"sigma", "still_water"}) == "sigma" ? LayerMapping::sigma
                                                                                            : LayerMapping::still_water;
@@ -289,7 +290,7 @@ void MovingBoundary::check_against_domain(double bed_z_at_mb, double domain_x_mi
         "the still-water depth " + format_number(station_depth_) + " m to match the SPH bed at the moving boundary (z = " +
             format_number(bed_z_at_mb) + " m) within dp/2 = " + format_number(0.5 * dp) + " m"));
   }
-  const double column_back = station_x_ - (options_.particle_layers - 1) * dp - max_excursion_;
+  const double column_back = station_x_ - options_.particle_layers * dp - max_excursion_;
   if (station_x_ < domain_x_min || station_x_ > domain_x_max || column_back < domain_x_min) {
     throw InputError(input_message(
         file, "station_x" + station,
@@ -309,7 +310,7 @@ std::vector<std::array<double, 2>> MovingBoundary::rest_positions() const {
   std::vector<std::array<double, 2>> positions;
   positions.reserve(level_z_.size() * static_cast<std::size_t>(options_.particle_layers));
   for (int column = 0; column < options_.particle_layers; ++column) {
-    for (const double z : level_z_) positions.push_back({station_x_ - column * options_.particle_spacing, z});
+    for (const double z : level_z_) positions.push_back({station_x_ - (column + 0.5) * options_.particle_spacing, z});
   }
   return positions;
 }

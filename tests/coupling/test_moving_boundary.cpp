@@ -277,8 +277,8 @@ TEST(MovingBoundary, EvaluateMovesParticlesHorizontallyOnly) {
   for (const auto& p : rest) {
     rx.push_back(p[0]);
     rz.push_back(p[1]);
-    EXPECT_LE(p[0], 10.0 + 1e-12);  // the column lies behind the station, fluid at larger x
-    EXPECT_GE(p[0], 10.0 - 2 * dp - 1e-12);
+    EXPECT_LE(p[0], 10.0 - 0.5 * dp + 1e-12);  // the column lies behind the station, fluid at larger x
+    EXPECT_GE(p[0], 10.0 - 2.5 * dp - 1e-12);
   }
   mb.evaluate(4.2, rest.size(), rx.data(), rz.data(), x.data(), z.data(), vx.data(), vz.data());
   for (std::size_t i = 0; i < rest.size(); ++i) {
@@ -362,17 +362,19 @@ TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
       "[moving_boundary]\nfile = '" + path +
           "'\nstation = 'far'\nmapping = 'still_water'\ndrift = 'none'\nlayers = 2\n",
       "case.toml");
-  const auto mb = MovingBoundary::from_case(case_file->root().table("moving_boundary"), 0.02, -wave.depth + 0.01);
+  const auto flat_bed = [&](double) { return -wave.depth; };
+  const auto mb = MovingBoundary::from_case(case_file->root().table("moving_boundary"), 0.02, 4, flat_bed);
   case_file->finish();
   EXPECT_DOUBLE_EQ(mb->station_x(), 12.0);
   EXPECT_NEAR(mb->displacement(0, 4.0), 0.5 * 4.0, 1e-12);
+  EXPECT_NEAR(mb->level_z(0), -wave.depth + 0.01, 1e-12);
   EXPECT_EQ(mb->rest_positions().size(), 2 * mb->level_count());
   EXPECT_NE(mb->describe().find("still_water"), std::string::npos);
 
   auto bad = hycoast::CaseFile::from_string("[moving_boundary]\nfile = '" + path + "'\nstation = 'nowhere'\n",
                                             "bad.toml");
   try {
-    MovingBoundary::from_case(bad->root().table("moving_boundary"), 0.02, -wave.depth + 0.01);
+    MovingBoundary::from_case(bad->root().table("moving_boundary"), 0.02, 4, flat_bed);
     FAIL() << "unknown station accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("moving_boundary.station"), std::string::npos) << error.what();

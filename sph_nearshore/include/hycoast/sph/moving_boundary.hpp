@@ -27,6 +27,7 @@
 
 #include <array>
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -56,8 +57,8 @@ struct MovingBoundaryOptions {
   std::size_t station = 0;     // station index in the file
   double particle_spacing = 0.0;  // dp, m
   int particle_layers = 3;        // columns of particles behind the MB face
-  // Rest height of the lowest MB particle row (z, m); the SPH lattice sets it,
-  // typically the bed + dp/2 of the fluid lattice.
+  // Rest height of the lowest MB particle row (z, m); the SPH lattice sets it
+  // (the bed + dp/2). Must lie below the lowest trough.
   double lowest_particle_z = 0.0;
   // Height of the column above the highest crest in the file (m); negative:
   // the file's largest crest-to-trough range, at least 4 dp.
@@ -85,11 +86,14 @@ class MovingBoundary final : public PrescribedMotion {
 
   // Reads the `[moving_boundary]` table of an SPH case file and the boundary
   // file it names (a relative path is taken from the case file's directory).
-  // Keys: file, station (name; default the first), layers, margin, mapping
-  // ("sigma" | "still_water"), smoothing_width, drift ("running_mean" |
-  // "record_mean" | "none"), drift_window, time_offset, ramp_duration.
+  // Keys: file, station (name; default the first), layers (default
+  // `boundary_layers`), margin, mapping ("sigma" | "still_water"),
+  // smoothing_width, drift ("running_mean" | "record_mean" | "none"),
+  // drift_window, time_offset, ramp_duration. The rows follow the SPH lattice:
+  // z = bed_z_at(station x) + (j + 1/2) dp.
   static std::unique_ptr<MovingBoundary> from_case(const CaseTable& table, double particle_spacing,
-                                                   double lowest_particle_z);
+                                                   int boundary_layers,
+                                                   const std::function<double(double)>& bed_z_at);
 
   // Checks against the SPH domain before any particle moves; throws InputError
   // naming the boundary file and the field: the station depth differs from the
@@ -100,7 +104,8 @@ class MovingBoundary final : public PrescribedMotion {
                             double run_duration) const;
 
   // Rest positions (x, z) of the MB particles: `particle_layers` columns at
-  // x = station x - i dp (the fluid lies at larger x), rows from
+  // x = station x - (i + 1/2) dp, so that the face of the column (where the
+  // fluid lattice begins, at larger x) is the station; rows from
   // lowest_particle_z up to the highest crest plus the margin.
   std::vector<std::array<double, 2>> rest_positions() const;
 
