@@ -162,6 +162,10 @@ Check check_record(const Header& h, std::size_t record, double time, const doubl
                                                   number_text(z[i]) + " m above " + number_text(z[i - 1]) + " m",
                        true);
       }
+    }
+    for (std::size_t kk = 0; kk <= K; ++kk) {
+      const std::size_t i = s * (K + 1) + kk;
+      const std::string where = at(s) + ", interface " + std::to_string(kk) + "]";
       const double expected = sigma_to_z(h.sigma_interfaces[kk], e, depth);
       if (std::fabs(z[i] - expected) > tolerance) {
         return problem("z_interface" + where, "expected eta + sigma_interface * (depth + eta) = " +

@@ -3,3 +3,6 @@
 hycoast_add_gtest(test_format_boundary LABELS format
   SOURCES test_boundary_roundtrip.cpp TIMEOUT 120)
 add_dependencies(test_format_boundary boundary_info)
+hycoast_add_gtest(test_format_malformed LABELS format robustness
+  SOURCES test_boundary_malformed.cpp TIMEOUT 120)
+add_dependencies(test_format_malformed boundary_info)
