@@ -302,18 +302,26 @@ ReflectionAnalysis separate_incident_reflected(const TimeSeries& gauge1, double 
   const std::size_t n = one.value.size();
   std::vector<double> two(n);
   for (std::size_t i = 0; i < n; ++i) two[i] = interpolate(gauge2, one.t0 + static_cast<double>(i) * one.dt);
-  auto prepare = [n](std::vector<double>& v) {
+  // Hann window h against leakage; the same records times dh/dt give each
+  // bin's reassigned frequency (Auger & Flandrin 1995): for a tone at omega0,
+  // X_dh / X_h = i (omega_j - omega0), so omega0 = omega_j - Im(X_dh / X_h).
+  // Each bin is split with the wavenumber of that frequency, so the leakage of
+  // a regular wave into neighbouring bins is not mistaken for reflection.
+  const double record_length = static_cast<double>(n) * one.dt;
+  auto windowed = [&](const std::vector<double>& v, bool derivative) {
     double mean = 0.0;
     for (double x : v) mean += x;
     mean /= static_cast<double>(n);
-    // Hann window against leakage into bins whose wavenumber differs (the split is per bin).
+    std::vector<double> out(n);
     for (std::size_t i = 0; i < n; ++i) {
-      v[i] = (v[i] - mean) * 0.5 * (1.0 - std::cos(2.0 * kPi * static_cast<double>(i) / static_cast<double>(n)));
+      const double phase = 2.0 * kPi * static_cast<double>(i) / static_cast<double>(n);
+      const double h = derivative ? kPi / record_length * std::sin(phase) : 0.5 * (1.0 - std::cos(phase));
+      out[i] = (v[i] - mean) * h;
     }
+    return forward_fft(out);
   };
-  prepare(one.value);
-  prepare(two);
-  const auto s1 = forward_fft(one.value), s2 = forward_fft(two);
+  const auto s1 = windowed(one.value, false), s2 = windowed(two, false);
+  const auto d1 = windowed(one.value, true);
   const double window_power = 3.0 / 8.0;  // mean of the squared Hann window
 
   ReflectionAnalysis result;
@@ -331,9 +339,16 @@ ReflectionAnalysis separate_incident_reflected(const TimeSeries& gauge1, double 
     const double weight = (2 * j == n) ? 1.0 : 2.0;  // one-sided energy of bin j
     const double energy1 = weight * std::norm(s1[j]) * scale;
     m0_total += energy1;
-    const double f = static_cast<double>(j) / (static_cast<double>(n) * one.dt);
-    if (f < result.valid_f_min || f > result.valid_f_max) continue;
-    const double k = linear_wavenumber(2.0 * kPi * f, depth, gravity);
+    const double bin_omega = 2.0 * kPi * static_cast<double>(j) / record_length;
+    const double bin_step = 2.0 * kPi / record_length;
+    // Reassigned frequency, kept within two bins of the bin's own.
+    double omega = bin_omega;
+    if (std::norm(s1[j]) > 0.0) {
+      omega = std::clamp(bin_omega - std::imag(d1[j] / s1[j]), bin_omega - 2.0 * bin_step, bin_omega + 2.0 * bin_step);
+    }
+    const double f = omega / (2.0 * kPi);
+    if (!(f > 0.0) || f < result.valid_f_min || f > result.valid_f_max) continue;
+    const double k = linear_wavenumber(omega, depth, gravity);
     // eta_g = Re[(I e^{-ikx} + R e^{ikx}) e^{i omega t}], gauge 1 at x = 0, gauge 2 at x = spacing.
     const std::complex<double> ahead = std::polar(1.0, k * spacing);
     const std::complex<double> denominator(0.0, 2.0 * std::sin(k * spacing));

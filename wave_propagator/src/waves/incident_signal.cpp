@@ -219,14 +219,19 @@ class RecordedSignal : public IncidentSignal {
       omega[j] = 2.0 * kPi * static_cast<double>(j) / record_length;
       wavenumber[j] = linear_wavenumber(omega[j], depth, gravity);
     }
-    // Tp: peak of the periodogram smoothed over 2m+1 bins.
+    // Tp: the largest bin within the peak of the periodogram smoothed over 2m+1 bins.
     const std::size_t m = std::max<std::size_t>(1, n / 400);
+    const auto bins = [&](std::size_t j) { return std::make_pair(j > m ? j - m : 1, std::min(n / 2, j + m)); };
     double best = -1.0;
-    std::size_t peak = 1;
+    std::size_t smoothed_peak = 1;
     for (std::size_t j = 1; j <= n / 2; ++j) {
       double energy = 0.0;
-      for (std::size_t i = (j > m ? j - m : 1); i <= std::min(n / 2, j + m); ++i) energy += std::norm(spectrum[i]);
-      if (energy > best) best = energy, peak = j;
+      for (std::size_t i = bins(j).first; i <= bins(j).second; ++i) energy += std::norm(spectrum[i]);
+      if (energy > best) best = energy, smoothed_peak = j;
+    }
+    std::size_t peak = smoothed_peak;
+    for (std::size_t i = bins(smoothed_peak).first; i <= bins(smoothed_peak).second; ++i) {
+      if (std::norm(spectrum[i]) > std::norm(spectrum[peak])) peak = i;
     }
     period_ = 2.0 * kPi / omega[peak];
     ramp_duration_ = ramp_periods * period_;

@@ -1,0 +1,132 @@
+// The wave_analysis tool on CF timeSeries gauge files (label: propagator).
+#include <gtest/gtest.h>
+
+#include <netcdf.h>
+#include <sys/wait.h>
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <regex>
+#include <string>
+#include <vector>
+
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Gauge {
+  std::string name;
+  double x;
+  std::function<double(double)> eta;
+};
+
+// A CF-1.10 orthogonal timeSeries file: eta(station, time), station names with
+// cf_role = timeseries_id, x(station).
+void write_gauges(const std::string& path, const std::vector<Gauge>& gauges, double t0, double dt, int steps,
+                  const char* eta_units = "m") {
+  int nc, station_dim, time_dim, strlen_dim, name_var, x_var, time_var, eta_var;
+  ASSERT_EQ(nc_create(path.c_str(), NC_CLOBBER | NC_NETCDF4, &nc), NC_NOERR);
+  nc_def_dim(nc, "station", gauges.size(), &station_dim);
+  nc_def_dim(nc, "time", steps, &time_dim);
+  nc_def_dim(nc, "name_strlen", 16, &strlen_dim);
+  int name_dims[2] = {station_dim, strlen_dim};
+  nc_def_var(nc, "station_name", NC_CHAR, 2, name_dims, &name_var);
+  nc_put_att_text(nc, name_var, "cf_role", 13, "timeseries_id");
+  nc_def_var(nc, "x", NC_DOUBLE, 1, &station_dim, &x_var);
+  nc_def_var(nc, "time", NC_DOUBLE, 1, &time_dim, &time_var);
+  nc_put_att_text(nc, time_var, "units", 1, "s");
+  int eta_dims[2] = {station_dim, time_dim};
+  nc_def_var(nc, "eta", NC_DOUBLE, 2, eta_dims, &eta_var);
+  nc_put_att_text(nc, eta_var, "units", std::string(eta_units).size(), eta_units);
+  nc_enddef(nc);
+  std::vector<char> names(gauges.size() * 16, '\0');
+  std::vector<double> x, time, eta;
+  for (std::size_t s = 0; s < gauges.size(); ++s) {
+    gauges[s].name.copy(names.data() + 16 * s, 16);
+    x.push_back(gauges[s].x);
+  }
+  for (int i = 0; i < steps; ++i) time.push_back(t0 + i * dt);
+  for (const auto& gauge : gauges) {
+    for (double t : time) eta.push_back(gauge.eta(t));
+  }
+  nc_put_var_text(nc, name_var, names.data());
+  nc_put_var_double(nc, x_var, x.data());
+  nc_put_var_double(nc, time_var, time.data());
+  nc_put_var_double(nc, eta_var, eta.data());
+  nc_close(nc);
+}
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& arguments) {
+  const std::string command = std::string(HYCOAST_WAVE_ANALYSIS) + " " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer;
+  while (std::fgets(buffer.data(), buffer.size(), pipe)) output += buffer.data();
+  const int status = pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+// The number after "key": in the n-th gauge object (0-based) of the JSON.
+double gauge_value(const std::string& json, int gauge, const std::string& key) {
+  std::size_t at = json.find("\"gauges\"");
+  for (int i = 0; i <= gauge; ++i) at = json.find("{\"name\"", at + 1);
+  std::smatch m;
+  const std::string rest = json.substr(at);
+  if (!std::regex_search(rest, m, std::regex("\"" + key + "\": (-?[0-9.eE+-]+|null)"))) return NAN;
+  return m[1] == "null" ? NAN : std::stod(m[1]);
+}
+
+const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/";
+
+}  // namespace
+
+TEST(WaveAnalysisCli, MetricsPerGaugeWithFittedShift) {
+  const double period = 1.5, a = 0.02, lag = 0.3;
+  auto wave = [=](double amplitude, double phase) {
+    return [=](double t) { return amplitude * std::sin(2 * kPi * t / period + phase) + 0.2 * amplitude * std::sin(4 * kPi * t / period); };
+  };
+  // Reference: 3 gauges. Model: the same waves 0.3 s late, 10% higher at G2, and a gauge paired by x only.
+  write_gauges(dir + "waves_reference.nc", {{"G1", 5.0, wave(a, 0)}, {"G2", 7.0, wave(a, 1)}, {"G3", 9.0, wave(a, 2)}}, 0.0, 0.05, 800);
+  auto late = [=](std::function<double(double)> f) { return [=](double t) { return f(t - lag); }; };
+  write_gauges(dir + "waves_model.nc",
+               {{"G1", 5.0, late(wave(a, 0))}, {"G2", 7.0, late(wave(1.1 * a, 1))}, {"other", 9.0, late(wave(a, 2))}},
+               0.0, 0.01, 4000);
+  // Without a shift: the phase lag is the delay.
+  auto r = run(dir + "waves_model.nc " + dir + "waves_reference.nc --window 5 35 --period 1.5");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NEAR(gauge_value(r.output, 0, "phase_lag"), lag, 1e-3) << r.output;
+  EXPECT_NEAR(gauge_value(r.output, 0, "phase_lag_periods"), lag / period, 1e-3);
+  EXPECT_NEAR(gauge_value(r.output, 1, "height_ratio"), 1.1, 2e-3);
+  EXPECT_NEAR(gauge_value(r.output, 2, "x"), 9.0, 1e-12);  // "other" paired with G3 by x
+  EXPECT_GT(gauge_value(r.output, 0, "armae"), 0.5);
+  // With the fitted common shift the model lines up: ARMAE ~ 0 except the 10% at G2.
+  r = run(dir + "waves_model.nc " + dir + "waves_reference.nc --window 5 35 --fit-shift 0.7");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\"shift\": (-?[0-9.eE+-]+)")));
+  EXPECT_NEAR(std::stod(m[1]), -lag, 2e-3);
+  EXPECT_LT(gauge_value(r.output, 0, "armae"), 0.01);
+  EXPECT_NEAR(gauge_value(r.output, 1, "armae"), 0.1, 0.01);
+  EXPECT_NEAR(gauge_value(r.output, 0, "phase_lag"), 0.0, 2e-3);
+  EXPECT_NE(r.output.find("wave_analysis: 3 gauge pairs"), std::string::npos);
+}
+
+TEST(WaveAnalysisCli, BadInputExitsWithStatus2) {
+  write_gauges(dir + "waves_cm.nc", {{"G1", 5.0, [](double t) { return std::sin(t); }}}, 0.0, 0.1, 100, "cm");
+  auto r = run(dir + "waves_cm.nc " + dir + "waves_cm.nc");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("waves_cm.nc: eta: expected units \"m\""), std::string::npos) << r.output;
+  r = run(dir + "does_not_exist.nc " + dir + "waves_cm.nc");
+  EXPECT_EQ(r.status, 2) << r.output;
+  r = run("--window 3 1 " + dir + "waves_cm.nc " + dir + "waves_cm.nc");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_EQ(run("--help").status, 0);
+  EXPECT_EQ(run("--version").status, 0);
+}

@@ -1,0 +1,202 @@
+// wave_analysis: compare the gauges of a model run with reference gauges
+// (measured data, or another model run) and print the metrics as JSON, so that
+// the cases' `compare` targets and the plotting scripts use one implementation.
+//
+//   wave_analysis MODEL.nc REFERENCE.nc [--window T0 T1] [--shift S | --fit-shift MAX]
+//                 [--period T] [--gauge NAME ...]
+//
+// Both files are CF timeSeries NetCDF (variable eta). Gauges are paired by
+// name, else by x within --x-tolerance. The shift moves the model later in
+// time (reference(t) against model(t - shift)); --fit-shift finds one shift
+// for all pairs together, minimising the mean ARMAE (analysis.hpp).
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <CLI/CLI.hpp>
+
+#include "hycoast/app.hpp"
+#include "hycoast/input_error.hpp"
+#include "hycoast/waves/analysis.hpp"
+#include "hycoast/waves/netcdf_series.hpp"
+
+namespace {
+
+using hycoast::waves::StationSeries;
+using hycoast::waves::TimeSeries;
+using hycoast::waves::Window;
+
+std::string json_number(double v) {
+  if (!std::isfinite(v)) return "null";
+  char buffer[32];
+  std::snprintf(buffer, sizeof buffer, "%.6g", v);
+  return buffer;
+}
+
+std::string json_string(const std::string& s) {
+  std::string out = "\"";
+  for (char ch : s) {
+    if (ch == '"' || ch == '\\') out += '\\';
+    if (static_cast<unsigned char>(ch) < 0x20) continue;
+    out += ch;
+  }
+  return out + "\"";
+}
+
+TimeSeries shifted(const TimeSeries& s, double shift) {
+  TimeSeries out = s;
+  for (double& t : out.time) t += shift;
+  return out;
+}
+
+struct Pair {
+  const StationSeries* model;
+  const StationSeries* reference;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app("Compare model gauges with reference gauges (ARMAE, wave height ratio, phase lag); "
+               "prints JSON on stdout.",
+               "wave_analysis");
+  std::string model_path, reference_path, variable = "eta";
+  std::vector<double> window_values;
+  double shift = 0.0, fit_shift = -1.0, shift_resolution = 0.0, period = 0.0, x_tolerance = 1e-3;
+  std::vector<std::string> selected;
+  app.add_option("model", model_path, "model gauges (CF timeSeries NetCDF)")->required()->check(CLI::ExistingFile);
+  app.add_option("reference", reference_path, "reference gauges: measured data or a reference run (CF timeSeries NetCDF)")
+      ->required()->check(CLI::ExistingFile);
+  app.add_option("--window", window_values, "T0 T1: compare over reference times in [T0, T1] s")->expected(2);
+  auto* shift_option = app.add_option("--shift", shift, "move the model later by S seconds (default 0)");
+  app.add_option("--fit-shift", fit_shift, "fit one common shift in [-MAX, MAX] s for all gauges (minimum mean ARMAE)")
+      ->check(CLI::PositiveNumber)->excludes(shift_option);
+  app.add_option("--shift-resolution", shift_resolution, "scan step of --fit-shift, s (default: reference sampling interval)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--period", period, "wave period for the phase lag, s (default: zero-crossing mean period of the reference)")
+      ->check(CLI::PositiveNumber);
+  app.add_option("--gauge", selected, "compare only these gauges (names; repeatable)");
+  app.add_option("--x-tolerance", x_tolerance, "pair unnamed gauges whose x differ by at most this, m")
+      ->check(CLI::NonNegativeNumber);
+  app.add_option("--variable", variable, "variable to compare (default eta)");
+
+  return hycoast::run_app(app, argc, argv, [&]() {
+    const auto start = std::chrono::steady_clock::now();
+    Window window;
+    if (window_values.size() == 2) {
+      if (!(window_values[1] > window_values[0])) {
+        throw hycoast::InputError(hycoast::input_message("command line", "--window", "expected T1 > T0"));
+      }
+      window = {window_values[0], window_values[1]};
+    }
+    const auto model = hycoast::waves::read_netcdf_series(model_path, variable);
+    const auto reference = hycoast::waves::read_netcdf_series(reference_path, variable);
+
+    std::vector<Pair> pairs;
+    std::vector<std::string> unmatched;
+    for (const auto& r : reference) {
+      if (!selected.empty() && std::find(selected.begin(), selected.end(), r.name) == selected.end()) continue;
+      const StationSeries* partner = nullptr;
+      for (const auto& m : model) {
+        if (m.name == r.name) partner = &m;
+      }
+      for (const auto& m : model) {
+        if (!partner && std::isfinite(m.x) && std::isfinite(r.x) && std::abs(m.x - r.x) <= x_tolerance) partner = &m;
+      }
+      if (partner) {
+        pairs.push_back({partner, &r});
+      } else {
+        unmatched.push_back(r.name);
+      }
+    }
+    for (const auto& name : selected) {
+      bool found = false;
+      for (const auto& p : pairs) found = found || p.reference->name == name;
+      if (!found) {
+        throw hycoast::InputError(hycoast::input_message(reference_path, "--gauge " + name,
+                                                         "expected a gauge present in both files"));
+      }
+    }
+    if (pairs.empty()) {
+      throw hycoast::InputError(hycoast::input_message(
+          model_path, "station", "expected at least one gauge matching " + reference_path + " by name or x"));
+    }
+
+    bool fitted = false;
+    if (fit_shift > 0.0) {
+      std::vector<TimeSeries> m, r;
+      for (const auto& p : pairs) m.push_back(p.model->series), r.push_back(p.reference->series);
+      double resolution = shift_resolution;
+      if (resolution <= 0.0) {
+        const auto& t = pairs.front().reference->series.time;
+        resolution = (t.back() - t.front()) / static_cast<double>(t.size() - 1);
+      }
+      try {
+        shift = hycoast::waves::best_common_shift(m, r, fit_shift, resolution, window);
+      } catch (const std::invalid_argument& e) {
+        throw hycoast::InputError(hycoast::input_message("command line", "--fit-shift", e.what()));
+      }
+      fitted = true;
+    }
+
+    std::ostringstream json;
+    json << "{\n  \"model\": " << json_string(model_path) << ",\n  \"reference\": " << json_string(reference_path)
+         << ",\n  \"variable\": " << json_string(variable) << ",\n  \"window\": ["
+         << json_number(window.begin) << ", " << json_number(window.end) << "],\n  \"shift\": "
+         << json_number(shift) << ",\n  \"shift_fitted\": " << (fitted ? "true" : "false") << ",\n  \"gauges\": [";
+    double armae_sum = 0.0;
+    for (std::size_t i = 0; i < pairs.size(); ++i) {
+      const auto& p = pairs[i];
+      const TimeSeries model_on_reference_clock = shifted(p.model->series, shift);
+      const auto& ref = p.reference->series;
+      double score = 0.0;
+      try {
+        score = hycoast::waves::armae(p.model->series, ref, window, shift);
+      } catch (const std::invalid_argument& e) {
+        throw hycoast::InputError(hycoast::input_message(model_path, p.model->name, e.what()));
+      }
+      armae_sum += score;
+      // Statistics over the common span, both on the reference's clock.
+      Window common{std::max(window.begin, std::max(ref.time.front(), model_on_reference_clock.time.front())),
+                    std::min(window.end, std::min(ref.time.back(), model_on_reference_clock.time.back()))};
+      const auto sm = hycoast::waves::zero_crossing_statistics(model_on_reference_clock, common);
+      const auto sr = hycoast::waves::zero_crossing_statistics(ref, common);
+      const double gauge_period = period > 0.0 ? period : sr.mean_period;
+      double lag = std::nan("");
+      if (gauge_period > 0.0) {
+        try {
+          lag = hycoast::waves::phase_lag(ref, model_on_reference_clock, gauge_period, common);
+        } catch (const std::invalid_argument&) {
+          // shorter than one period: no phase lag to report (null)
+        }
+      }
+      json << (i ? "," : "") << "\n    {\"name\": " << json_string(p.reference->name)
+           << ", \"x\": " << json_number(p.reference->x) << ", \"armae\": " << json_number(score)
+           << ", \"height_ratio\": " << json_number(sr.mean_height > 0 ? sm.mean_height / sr.mean_height : NAN)
+           << ", \"significant_height_ratio\": "
+           << json_number(sr.significant_height > 0 ? sm.significant_height / sr.significant_height : NAN)
+           << ", \"model_mean_height\": " << json_number(sm.mean_height)
+           << ", \"reference_mean_height\": " << json_number(sr.mean_height)
+           << ", \"model_waves\": " << sm.wave_count << ", \"reference_waves\": " << sr.wave_count
+           << ", \"period\": " << json_number(gauge_period) << ", \"phase_lag\": " << json_number(lag)
+           << ", \"phase_lag_periods\": " << json_number(gauge_period > 0 ? lag / gauge_period : NAN)
+           << ", \"model_setup\": " << json_number(sm.mean_level)
+           << ", \"reference_setup\": " << json_number(sr.mean_level) << "}";
+    }
+    const double mean_armae = armae_sum / static_cast<double>(pairs.size());
+    json << "\n  ],\n  \"mean_armae\": " << json_number(mean_armae) << ",\n  \"unmatched\": [";
+    for (std::size_t i = 0; i < unmatched.size(); ++i) json << (i ? ", " : "") << json_string(unmatched[i]);
+    json << "]\n}\n";
+    std::cout << json.str();
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    std::cerr << "wave_analysis: " << pairs.size() << " gauge pairs, mean ARMAE " << json_number(mean_armae)
+              << ", shift " << json_number(shift) << " s" << (fitted ? " (fitted)" : "") << ", "
+              << json_number(wall) << " s wall\n";
+    return 0;
+  });
+}
