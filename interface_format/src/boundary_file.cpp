@@ -128,48 +128,49 @@ Check check_header(const Header& h) {
 Check check_record(const Header& h, std::size_t record, double time, const double* eta, const double* u,
                    const double* v, const double* w, const double* z) {
   const std::size_t K = h.layer_count();
-  auto at = [&](std::size_t s) {
-    return "[record " + std::to_string(record) + " (t = " + number_text(time) + " s), station " +
-           std::to_string(s);
+  // Names one value, built only for a failure: "u[record 7 (t = 0.35 s), station 1, layer 2]".
+  auto field = [&](const char* name, std::size_t s, const char* inner = nullptr, std::size_t index = 0) {
+    std::string f = std::string(name) + "[record " + std::to_string(record) + " (t = " + number_text(time) +
+                    " s), station " + std::to_string(s);
+    if (inner) f += std::string(", ") + inner + " " + std::to_string(index);
+    return f + "]";
   };
+  auto not_finite = [](double value) { return "expected a finite value, got " + number_text(value); };
   if (!std::isfinite(time)) return problem("time[" + std::to_string(record) + "]", "expected a finite time", true);
   for (std::size_t s = 0; s < h.station_count(); ++s) {
     const double depth = h.stations[s].depth;
     const double e = eta[s];
-    if (!std::isfinite(e)) return problem("eta" + at(s) + "]", "expected a finite value, got " + number_text(e), true);
+    if (!std::isfinite(e)) return problem(field("eta", s), not_finite(e), true);
     if (!(depth + e > 0.0)) {
-      return problem("eta" + at(s) + "]", "the surface " + number_text(e) + " m lies at or below the bed (depth " +
-                                              number_text(depth) + " m): expected a wet station",
+      return problem(field("eta", s), "the surface " + number_text(e) + " m lies at or below the bed (depth " +
+                                          number_text(depth) + " m): expected a wet station",
                      true);
     }
     for (std::size_t k = 0; k < K; ++k) {
       const std::size_t i = s * K + k;
-      const std::string where = at(s) + ", layer " + std::to_string(k) + "]";
-      if (!std::isfinite(u[i])) return problem("u" + where, "expected a finite value, got " + number_text(u[i]), true);
-      if (v && !std::isfinite(v[i])) return problem("v" + where, "expected a finite value, got " + number_text(v[i]), true);
+      if (!std::isfinite(u[i])) return problem(field("u", s, "layer", k), not_finite(u[i]), true);
+      if (v && !std::isfinite(v[i])) return problem(field("v", s, "layer", k), not_finite(v[i]), true);
     }
-    // Interfaces: finite, strictly increasing, and where the sigma mapping puts them.
-    const double tolerance = 1e-6 * (depth + std::fabs(e)) + 1e-9;
+    // Interfaces: finite, strictly increasing, then where the sigma mapping puts them.
+    const double* zs = z + s * (K + 1);
     for (std::size_t kk = 0; kk <= K; ++kk) {
-      const std::size_t i = s * (K + 1) + kk;
-      const std::string where = at(s) + ", interface " + std::to_string(kk) + "]";
-      if (!std::isfinite(w[i])) return problem("w" + where, "expected a finite value, got " + number_text(w[i]), true);
-      if (!std::isfinite(z[i])) {
-        return problem("z_interface" + where, "expected a finite value, got " + number_text(z[i]), true);
-      }
-      if (kk > 0 && !(z[i] > z[i - 1])) {
-        return problem("z_interface" + where, "interfaces out of order: expected z increasing from the bed up, got " +
-                                                  number_text(z[i]) + " m above " + number_text(z[i - 1]) + " m",
+      const double wk = w[s * (K + 1) + kk];
+      if (!std::isfinite(wk)) return problem(field("w", s, "interface", kk), not_finite(wk), true);
+      if (!std::isfinite(zs[kk])) return problem(field("z_interface", s, "interface", kk), not_finite(zs[kk]), true);
+      if (kk > 0 && !(zs[kk] > zs[kk - 1])) {
+        return problem(field("z_interface", s, "interface", kk),
+                       "interfaces out of order: expected z increasing from the bed up, got " + number_text(zs[kk]) +
+                           " m above " + number_text(zs[kk - 1]) + " m",
                        true);
       }
     }
+    const double tolerance = 1e-6 * (depth + std::fabs(e)) + 1e-9;
     for (std::size_t kk = 0; kk <= K; ++kk) {
-      const std::size_t i = s * (K + 1) + kk;
-      const std::string where = at(s) + ", interface " + std::to_string(kk) + "]";
       const double expected = sigma_to_z(h.sigma_interfaces[kk], e, depth);
-      if (std::fabs(z[i] - expected) > tolerance) {
-        return problem("z_interface" + where, "expected eta + sigma_interface * (depth + eta) = " +
-                                                  number_text(expected) + " m, got " + number_text(z[i]) + " m",
+      if (std::fabs(zs[kk] - expected) > tolerance) {
+        return problem(field("z_interface", s, "interface", kk),
+                       "expected eta + sigma_interface * (depth + eta) = " + number_text(expected) + " m, got " +
+                           number_text(zs[kk]) + " m",
                        true);
       }
     }
