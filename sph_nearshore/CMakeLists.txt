@@ -1,1 +1,20 @@
-# sph_nearshore: see ARCHITECTURE.md (filled in by the sph_nearshore issue)
+# sph_nearshore: stage two, the weakly compressible SPH solver (2D x-z).
+# Library hycoast_sph = src/*.cpp (the coupling's moving_boundary*.cpp joins
+# it through the glob); the executable is app/sph_nearshore.cpp. The physics
+# lives in HOST_DEVICE headers under include/hycoast/sph/; where nvcc is
+# present a CUDA translation unit (src/*.cu) compiles them for the device.
+file(GLOB HYCOAST_SPH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+add_library(hycoast_sph STATIC ${HYCOAST_SPH_SOURCES})
+target_include_directories(hycoast_sph PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(hycoast_sph PUBLIC hycoast_format OpenMP::OpenMP_CXX)
+
+if(HYCOAST_HAVE_CUDA)
+  file(GLOB HYCOAST_SPH_CUDA_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cu)
+  add_library(hycoast_sph_cuda STATIC ${HYCOAST_SPH_CUDA_SOURCES})
+  target_include_directories(hycoast_sph_cuda PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+  target_compile_options(hycoast_sph_cuda PRIVATE $<$<COMPILE_LANGUAGE:CUDA>:--expt-relaxed-constexpr>)
+  set_target_properties(hycoast_sph_cuda PROPERTIES CUDA_SEPARABLE_COMPILATION OFF)
+endif()
+
+add_executable(sph_nearshore ${CMAKE_CURRENT_SOURCE_DIR}/app/sph_nearshore.cpp)
+target_link_libraries(sph_nearshore PRIVATE hycoast_sph)

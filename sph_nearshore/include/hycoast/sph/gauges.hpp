@@ -1,0 +1,61 @@
+// Gauges of an SPH run, written as CF timeSeries NetCDF files:
+//   elevation: the free surface along the vertical line at x, the height at
+//     which the kernel-summed fluid mass falls below half its interior value
+//     rho0 (DualSPHysics GaugeSwl); also the water depth above the bed;
+//   velocity:  Shepard-normalised kernel interpolation at (x, z) (the NetCDF
+//     fill value NC_FILL_DOUBLE when dry: Shepard sum below 1/2);
+//   pressure:  Shepard-normalised pressure at (x, z), 0 (atmospheric) when
+//     dry; put wall probes on the wall face.
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hycoast/sph/case_setup.hpp"
+#include "hycoast/sph/solver.hpp"
+
+namespace hycoast {
+class TimeseriesWriter;
+}
+
+namespace hycoast::sph {
+
+struct GaugeReading {
+  std::vector<double> surface, depth;      // elevation gauges: surface z and depth (m)
+  std::vector<double> u, w;                // velocity gauges (m s-1)
+  std::vector<double> pressure;            // pressure gauges (Pa)
+};
+
+// Samples every gauge at the solver's current state (calls solver.refresh()).
+class GaugeSampler {
+ public:
+  GaugeSampler(std::vector<GaugeSpec> gauges, BedProfile bed);
+  GaugeReading sample(Solver& solver) const;
+  const std::vector<GaugeSpec>& gauges() const { return gauges_; }
+  std::vector<GaugeSpec> of_type(GaugeType type) const;
+
+ private:
+  std::vector<GaugeSpec> gauges_;
+  BedProfile bed_;
+};
+
+// The gauge files of a run: gauges_elevation.nc (surface_elevation,
+// water_depth), gauges_velocity.nc (velocity_x, velocity_z), gauges_pressure.nc
+// (pressure) in `directory` (only the types the case uses), atomic.
+class GaugeFiles {
+ public:
+  GaugeFiles(const std::string& directory, const GaugeSampler& sampler,
+             const std::map<std::string, std::string>& attributes);
+  ~GaugeFiles();
+  void append(double time, const GaugeReading& reading);
+  void close();
+  std::vector<std::string> paths() const { return paths_; }
+
+ private:
+  std::unique_ptr<TimeseriesWriter> elevation_, velocity_, pressure_;
+  std::vector<std::string> paths_;
+};
+
+}  // namespace hycoast::sph

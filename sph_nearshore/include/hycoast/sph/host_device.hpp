@@ -1,0 +1,10 @@
+// HOST_DEVICE marks the physics functions that both the OpenMP loops and the
+// CUDA kernels call (one formula, one place). Under nvcc it expands to
+// __host__ __device__; in a plain C++ compiler it is empty.
+#pragma once
+
+#if defined(__CUDACC__)
+#define HOST_DEVICE __host__ __device__
+#else
+#define HOST_DEVICE
+#endif

@@ -1,0 +1,131 @@
+// The per-particle interaction of weakly compressible SPH with dynamic
+// boundary conditions (Crespo et al. 2007), written once for the OpenMP loop
+// (interaction_cpu.cpp) and the CUDA kernel (interaction_cuda.cu).
+//
+// Fluid particle a, seed paper eq. (7) and (8):
+//   dv_a/dt   = -sum_b m_b (P_b/rho_b^2 + P_a/rho_a^2 + Pi_ab) grad_a W_ab + g
+//   drho_a/dt =  sum_b m_b v_ab . grad_a W_ab + density diffusion (fluid b only)
+// Boundary particle a (DBC): only the continuity sum over fluid neighbours;
+// its position is fixed or prescribed, its pressure follows from its density
+// through the same equation of state and repels the fluid.
+//
+// Each particle gathers its own sums (no scatter, no atomics): the result is
+// bit-identical for any thread count and on the GPU (one thread per particle).
+// The template parameters are the effects a case enables; a disabled one
+// (NoDensityDiffusion, kBoundaryViscosity = false) leaves no branch behind.
+#pragma once
+
+#include <cmath>
+
+#include "hycoast/sph/cell_grid.hpp"
+#include "hycoast/sph/density_diffusion.hpp"
+#include "hycoast/sph/equation_of_state.hpp"
+#include "hycoast/sph/host_device.hpp"
+#include "hycoast/sph/kernels.hpp"
+#include "hycoast/sph/pair.hpp"
+#include "hycoast/sph/particle_view.hpp"
+#include "hycoast/sph/viscosity.hpp"
+
+namespace hycoast::sph {
+
+template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity>
+struct Interaction {
+  Kernel kernel;
+  Viscosity viscosity;
+  Diffusion diffusion;
+  TaitEquationOfState eos;
+  real boundary_viscosity_factor = 1;  // nu_b: scales the viscosity of fluid-boundary pairs
+  real eta2 = 0;                       // 0.01 h^2
+  real gravity_x = 0, gravity_z = -9.81;
+
+  // Sums of one fluid particle over its neighbours.
+  struct FluidSums {
+    const Interaction& in;
+    const ParticleView& p;
+    int a;
+    position_t xa, za;
+    real vxa, vza, rhoa, pressure_term_a, sound_a;
+    real support2;
+    real ax = 0, az = 0, drho = 0, viscous_rate = 0;
+    int neighbours = 0;
+
+    HOST_DEVICE void operator()(int b) {
+      if (b == a) return;
+      Pair pair;
+      pair.dx = real(xa - p.x[b]);
+      pair.dz = real(za - p.z[b]);
+      pair.distance2 = pair.dx * pair.dx + pair.dz * pair.dz;
+      if (pair.distance2 >= support2) return;
+      ++neighbours;
+      pair.gradient_factor = in.kernel.gradient_factor(std::sqrt(pair.distance2));
+      pair.dvx = vxa - p.vx[b];
+      pair.dvz = vza - p.vz[b];
+      const real rhob = p.density[b];
+      const real sound_b = in.eos.local_sound_speed(rhob);
+      const real m = p.mass;
+      // Pressure gradient, eq. (7).
+      const real pressure = -m * (pressure_term_a + p.pressure[b] / (rhob * rhob)) * pair.gradient_factor;
+      ax += pressure * pair.dx;
+      az += pressure * pair.dz;
+      const real vr = pair.velocity_dot_distance();
+      // Continuity, eq. (8) first term.
+      drho += m * vr * pair.gradient_factor;
+      const real rate = std::fabs(in.kernel.smoothing_length * vr / (pair.distance2 + in.eta2));
+      if (rate > viscous_rate) viscous_rate = rate;
+      if (p.is_fluid(b)) {
+        in.viscosity.accumulate(pair, m, rhoa, rhob, sound_a, sound_b, real(1), ax, az);
+        drho += in.diffusion.term(pair, m, rhoa, rhob, real(0.5) * (sound_a + sound_b));
+      } else if (kBoundaryViscosity) {
+        in.viscosity.accumulate(pair, m, rhoa, rhob, sound_a, sound_b,
+                                in.boundary_viscosity_factor, ax, az);
+      }
+    }
+  };
+
+  // Continuity sum of one boundary particle over its fluid neighbours (DBC).
+  struct BoundarySums {
+    const Interaction& in;
+    const ParticleView& p;
+    position_t xa, za;
+    real vxa, vza, support2;
+    real drho = 0;
+    int neighbours = 0;
+
+    HOST_DEVICE void operator()(int b) {
+      if (!p.is_fluid(b)) return;
+      const real dx = real(xa - p.x[b]);
+      const real dz = real(za - p.z[b]);
+      const real r2 = dx * dx + dz * dz;
+      if (r2 >= support2) return;
+      ++neighbours;
+      const real f = in.kernel.gradient_factor(std::sqrt(r2));
+      drho += p.mass * ((vxa - p.vx[b]) * dx + (vza - p.vz[b]) * dz) * f;
+    }
+  };
+
+  HOST_DEVICE void compute(int a, const ParticleView& p, const CellGridView& grid,
+                           const DerivativeView& out) const {
+    const real support = kernel.support_radius();
+    if (p.is_fluid(a)) {
+      const real rhoa = p.density[a];
+      FluidSums sums{*this, p, a, p.x[a], p.z[a], p.vx[a], p.vz[a], rhoa,
+                     p.pressure[a] / (rhoa * rhoa), eos.local_sound_speed(rhoa), support * support};
+      grid.for_each_neighbour(p.x[a], p.z[a], sums);
+      out.ax[a] = sums.ax + gravity_x;
+      out.az[a] = sums.az + gravity_z;
+      out.drho[a] = sums.drho;
+      out.viscous_rate[a] = sums.viscous_rate;
+      out.neighbour_count[a] = sums.neighbours;
+    } else {
+      BoundarySums sums{*this, p, p.x[a], p.z[a], p.vx[a], p.vz[a], support * support};
+      grid.for_each_neighbour(p.x[a], p.z[a], sums);
+      out.ax[a] = 0;
+      out.az[a] = 0;
+      out.drho[a] = sums.drho;
+      out.viscous_rate[a] = 0;
+      out.neighbour_count[a] = sums.neighbours;
+    }
+  }
+};
+
+}  // namespace hycoast::sph

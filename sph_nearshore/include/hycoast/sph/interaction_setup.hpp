@@ -1,0 +1,88 @@
+// Host-side choice of the Interaction instantiation for a case: the one
+// place that maps PhysicsOptions to template parameters, shared by the CPU
+// loop and the CUDA backend.
+#pragma once
+
+#include <type_traits>
+#include <utility>
+
+#include "hycoast/sph/interaction.hpp"
+#include "hycoast/sph/physics_options.hpp"
+
+namespace hycoast::sph {
+
+template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity>
+Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity> make_interaction(
+    const PhysicsOptions& physics, double smoothing_length, double sound_speed) {
+  Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity> in;
+  const real h = real(smoothing_length);
+  const real eta2 = real(0.01) * h * h;
+  in.kernel = Kernel::make(h);
+  in.eos = TaitEquationOfState::make(real(physics.reference_density), real(sound_speed));
+  in.boundary_viscosity_factor = real(physics.boundary_viscosity_factor);
+  in.eta2 = eta2;
+  in.gravity_x = 0;
+  in.gravity_z = real(-physics.gravity);
+  if constexpr (std::is_same_v<Viscosity, ArtificialViscosity>) {
+    in.viscosity = {real(physics.alpha), h, eta2};
+  } else {
+    in.viscosity = {real(physics.kinematic_viscosity), eta2};
+  }
+  if constexpr (std::is_same_v<Diffusion, MolteniColagrossiDiffusion>) {
+    in.diffusion = {real(physics.delta), h, eta2};
+  } else if constexpr (std::is_same_v<Diffusion, FourtakasDiffusion>) {
+    in.diffusion = {real(physics.delta), h, eta2,
+                    real(physics.reference_density * physics.gravity / (sound_speed * sound_speed))};
+  }
+  return in;
+}
+
+namespace detail {
+template <class K, class V, class D, class F>
+void with_boundary_viscosity(const PhysicsOptions& physics, double h, double c0, F&& f) {
+  if (physics.boundary_viscosity_factor != 0.0)
+    f(make_interaction<K, V, D, true>(physics, h, c0));
+  else
+    f(make_interaction<K, V, D, false>(physics, h, c0));
+}
+template <class K, class V, class F>
+void with_diffusion(const PhysicsOptions& physics, double h, double c0, F&& f) {
+  switch (physics.density_diffusion) {
+    case DensityDiffusionType::kNone:
+      return with_boundary_viscosity<K, V, NoDensityDiffusion>(physics, h, c0, std::forward<F>(f));
+    case DensityDiffusionType::kMolteniColagrossi:
+      return with_boundary_viscosity<K, V, MolteniColagrossiDiffusion>(physics, h, c0, std::forward<F>(f));
+    case DensityDiffusionType::kFourtakas:
+      return with_boundary_viscosity<K, V, FourtakasDiffusion>(physics, h, c0, std::forward<F>(f));
+  }
+}
+template <class K, class F>
+void with_viscosity(const PhysicsOptions& physics, double h, double c0, F&& f) {
+  if (physics.viscosity == ViscosityType::kArtificial)
+    with_diffusion<K, ArtificialViscosity>(physics, h, c0, std::forward<F>(f));
+  else
+    with_diffusion<K, LaminarViscosity>(physics, h, c0, std::forward<F>(f));
+}
+}  // namespace detail
+
+// Calls f(interaction) with the Interaction instantiation for `physics`
+// (f is a generic lambda, instantiated once per combination of effects).
+template <class F>
+void with_interaction(const PhysicsOptions& physics, double smoothing_length, double sound_speed,
+                      F&& f) {
+  if (physics.kernel == KernelType::kWendlandC2)
+    detail::with_viscosity<WendlandC2>(physics, smoothing_length, sound_speed, std::forward<F>(f));
+  else
+    detail::with_viscosity<CubicSpline>(physics, smoothing_length, sound_speed, std::forward<F>(f));
+}
+
+// Calls f(kernel) with the kernel object of `physics` (gauges interpolate with it).
+template <class F>
+void with_kernel(const PhysicsOptions& physics, double smoothing_length, F&& f) {
+  if (physics.kernel == KernelType::kWendlandC2)
+    f(WendlandC2::make(real(smoothing_length)));
+  else
+    f(CubicSpline::make(real(smoothing_length)));
+}
+
+}  // namespace hycoast::sph

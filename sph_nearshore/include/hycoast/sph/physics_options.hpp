@@ -1,0 +1,36 @@
+// The physics a case enables (read from [physics]); the solver dispatches them
+// to template instantiations of Interaction (interaction.hpp).
+#pragma once
+
+#include <string>
+
+namespace hycoast::sph {
+
+enum class KernelType { kWendlandC2, kCubicSpline };
+enum class ViscosityType { kArtificial, kLaminar };
+enum class DensityDiffusionType { kNone, kMolteniColagrossi, kFourtakas };
+
+struct PhysicsOptions {
+  double gravity = 9.81;              // m s-2, along -z
+  double reference_density = 1000.0;  // rho0, kg m-3
+  KernelType kernel = KernelType::kWendlandC2;
+  double coefh = 1.0;                 // h = coefh sqrt(2) dp (2D)
+  double coefsound = 10.0;            // c0 = coefsound sqrt(g Hmax)
+  double reference_depth = 0.0;       // Hmax, m (0: the deepest initial water)
+  double cfl = 0.2;                   // Monaghan & Kos time-step coefficient
+  ViscosityType viscosity = ViscosityType::kArtificial;
+  double alpha = 0.01;                // Monaghan artificial viscosity
+  double kinematic_viscosity = 1e-6;  // nu0 of the laminar model, m2 s-1
+  double boundary_viscosity_factor = 1.0;  // nu_b: fluid-boundary pairs' share
+  // Fourtakas by default: Molteni-Colagrossi diffuses the hydrostatic density
+  // gradient away (still water at 0.5 m lost 7% of its bed pressure in 1 s).
+  DensityDiffusionType density_diffusion = DensityDiffusionType::kFourtakas;
+  double delta = 0.1;                 // density diffusion coefficient
+  int boundary_layers = 3;            // layers of boundary particles on every wall
+  int reorder_interval = 50;          // steps between reorderings of the fluid by cell
+
+  // "Wendland C2 kernel, artificial viscosity alpha 0.01 (boundary x1), ..." for the summary.
+  std::string describe() const;
+};
+
+}  // namespace hycoast::sph

@@ -1,0 +1,149 @@
+// The CPU (OpenMP) weakly compressible SPH solver: particles, bodies with
+// prescribed motion, the cell-linked list and the symplectic step. The
+// per-particle physics lives in the HOST_DEVICE headers; this class only
+// orders the calls.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hycoast/sph/cell_grid.hpp"
+#include "hycoast/sph/particle_view.hpp"
+#include "hycoast/sph/physics_options.hpp"
+#include "hycoast/sph/precision.hpp"
+#include "hycoast/sph/prescribed_motion.hpp"
+
+namespace hycoast::sph {
+
+// Host structure-of-arrays. Boundary particles first ([0, boundary_count)),
+// grouped by body; fluid after them.
+struct ParticleArrays {
+  std::vector<position_t> x, z;
+  std::vector<real> vx, vz, density, pressure;
+  void resize(std::size_t n);
+  std::size_t size() const { return x.size(); }
+};
+
+// A group of boundary particles moving together: body 0 is the fixed walls,
+// bed and structures; others move as their PrescribedMotion says.
+struct Body {
+  std::string name;
+  int begin = 0, end = 0;  // boundary particle range
+  std::vector<double> rest_x, rest_z;  // positions at t = 0
+  std::unique_ptr<PrescribedMotion> motion;  // null for fixed bodies
+};
+
+// Optional damping zone (DualSPHysics "damping"): fluid velocities are reduced
+// by the factor 1 - dt rate s^2, s going 0 -> 1 from `start` to `end` along x,
+// to absorb waves at a far wall.
+struct DampingZone {
+  double start = 0, end = 0;  // x, m (end may lie left of start)
+  double rate = 10.0;         // s-1 at the far end
+};
+
+// Everything the solver starts from (built by the case loader).
+struct Scene {
+  PhysicsOptions physics;
+  double particle_spacing = 0;  // dp, m
+  ParticleArrays particles;
+  int boundary_count = 0;
+  std::vector<Body> bodies;  // cover [0, boundary_count) contiguously
+  std::vector<DampingZone> damping;
+  // Domain box: fluid particles leaving it (or turning non-finite) are removed.
+  double x_min = 0, x_max = 0, z_min = 0, z_max = 0;
+  double sound_speed = 0;  // c0, m s-1
+};
+
+// A grid of cells of the kernel support, rebuilt every stage (counting sort).
+class CellList {
+ public:
+  void configure(double x_min, double x_max, double z_min, double z_max, double cell_size);
+  void build(const position_t* x, const position_t* z, int count);
+  CellGridView view() const;
+  const std::vector<int>& sorted() const { return sorted_; }
+  int cell_count() const { return nx_ * nz_; }
+
+ private:
+  double origin_x_ = 0, origin_z_ = 0, inverse_cell_size_ = 0;
+  int nx_ = 0, nz_ = 0;
+  std::vector<int> cell_of_, cell_start_, sorted_, scratch_;
+};
+
+struct Energy {
+  double kinetic = 0;    // J m-1 (per metre of width), fluid only
+  double potential = 0;  // J m-1, m g z of the fluid
+  double total() const { return kinetic + potential; }
+};
+
+class Solver {
+ public:
+  explicit Solver(Scene scene);
+  ~Solver();
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
+
+  // One symplectic step with the Monaghan & Kos time step (never beyond
+  // `max_dt`, so callers can land on output times). Throws NumericalError when
+  // the step collapses or every fluid particle is lost.
+  void step(double max_dt = 1e30);
+
+  double time() const { return time_; }
+  std::int64_t steps() const { return steps_; }
+  double last_time_step() const { return last_dt_; }
+  double smoothing_length() const { return smoothing_length_; }
+  double particle_spacing() const { return scene_.particle_spacing; }
+  double particle_mass() const { return mass_; }
+  double sound_speed() const { return scene_.sound_speed; }
+  const PhysicsOptions& physics() const { return scene_.physics; }
+  const Scene& scene() const { return scene_; }
+  const std::vector<Body>& bodies() const { return scene_.bodies; }
+
+  int particle_count() const { return static_cast<int>(p_.size()); }
+  int boundary_count() const { return scene_.boundary_count; }
+  int fluid_count() const { return particle_count() - boundary_count(); }
+  std::int64_t removed_count() const { return removed_; }
+  // Pairs inside the kernel support summed over all interaction passes.
+  double interactions() const { return interactions_; }
+
+  const ParticleArrays& particles() const { return p_; }
+  // Brings the cell list and pressures up to date with the current positions
+  // (for gauges and snapshots between steps) and returns the views.
+  void refresh();
+  ParticleView particle_view() const;
+  CellGridView grid_view() const { return cells_.view(); }
+
+  Energy energy() const;
+  double fluid_mass() const { return mass_ * fluid_count(); }
+
+ private:
+  void remove_lost_fluid();
+  void reorder_fluid();
+  void update_bodies(double t);
+  void compute_pressure();
+  void interact();  // derivatives of the current state into ax_, az_, drho_
+  void apply_damping(double dt);
+
+  Scene scene_;
+  ParticleArrays p_;  // current state
+  std::vector<position_t> x0_, z0_;  // state at t^n during a step
+  std::vector<real> vx0_, vz0_, rho0_;
+  std::vector<real> ax_, az_, drho_, viscous_rate_;
+  std::vector<int> neighbours_;
+  CellList cells_;
+  double smoothing_length_ = 0, mass_ = 0;
+  double time_ = 0, last_dt_ = 0;
+  std::int64_t steps_ = 0, removed_ = 0;
+  double interactions_ = 0;
+  bool fresh_ = false;  // cell list and pressures match the positions
+  std::vector<double> motion_x_, motion_z_, motion_vx_, motion_vz_;
+};
+
+// The instantiation of Interaction for the effects `physics` enables
+// (interaction_cpu.cpp). Exposed for the benchmark.
+void compute_interactions_cpu(const PhysicsOptions& physics, double smoothing_length,
+                              double sound_speed, const ParticleView& particles,
+                              const CellGridView& grid, const DerivativeView& out);
+
+}  // namespace hycoast::sph

@@ -1,0 +1,482 @@
+#include "hycoast/sph/case_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <map>
+#include <sstream>
+#include <unordered_map>
+
+#include "hycoast/boundary_file.hpp"
+#include "hycoast/input_error.hpp"
+#include "hycoast/sph/equation_of_state.hpp"
+#include "hycoast/sph/piston.hpp"
+
+namespace hycoast::sph {
+
+double BedProfile::at(double position) const {
+  if (x.size() == 1 || position <= x.front()) return z.front();
+  if (position >= x.back()) return z.back();
+  const auto it = std::upper_bound(x.begin(), x.end(), position);
+  const std::size_t i = static_cast<std::size_t>(it - x.begin());
+  const double s = (position - x[i - 1]) / (x[i] - x[i - 1]);
+  return z[i - 1] + s * (z[i] - z[i - 1]);
+}
+
+namespace {
+
+constexpr double kTiny = 1e-9;
+
+bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double z) {
+  bool inside = false;
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const double xi = poly[i][0], zi = poly[i][1], xj = poly[j][0], zj = poly[j][1];
+    if (((zi > z) != (zj > z)) && (x < (xj - xi) * (z - zi) / (zj - zi) + xi)) inside = !inside;
+  }
+  return inside;
+}
+
+double distance_to_polygon(const std::vector<std::array<double, 2>>& poly, double x, double z) {
+  double best = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
+    const double ax = poly[j][0], az = poly[j][1], bx = poly[i][0], bz = poly[i][1];
+    const double ex = bx - ax, ez = bz - az;
+    const double len2 = ex * ex + ez * ez;
+    double s = len2 > 0 ? ((x - ax) * ex + (z - az) * ez) / len2 : 0.0;
+    s = std::clamp(s, 0.0, 1.0);
+    const double dx = x - (ax + s * ex), dz = z - (az + s * ez);
+    best = std::min(best, std::sqrt(dx * dx + dz * dz));
+  }
+  return best;
+}
+
+// Points hashed in square cells, for "is any point within r" queries.
+class PointHash {
+ public:
+  PointHash(const std::vector<std::array<double, 2>>& points, double cell) : cell_(cell) {
+    for (std::size_t i = 0; i < points.size(); ++i) map_[key(points[i][0], points[i][1])].push_back(i);
+    points_ = &points;
+  }
+  template <class F>
+  void near(double x, double z, F&& f) const {
+    const long cx = cell_index(x), cz = cell_index(z);
+    for (long a = cx - 1; a <= cx + 1; ++a)
+      for (long b = cz - 1; b <= cz + 1; ++b) {
+        const auto it = map_.find(pack(a, b));
+        if (it == map_.end()) continue;
+        for (std::size_t i : it->second) f(i, (*points_)[i][0], (*points_)[i][1]);
+      }
+  }
+
+ private:
+  long cell_index(double v) const { return static_cast<long>(std::floor(v / cell_)); }
+  static long long pack(long a, long b) { return (static_cast<long long>(a) << 32) ^ (b & 0xffffffffLL); }
+  long long key(double x, double z) const { return pack(cell_index(x), cell_index(z)); }
+  double cell_;
+  std::unordered_map<long long, std::vector<std::size_t>> map_;
+  const std::vector<std::array<double, 2>>* points_ = nullptr;
+};
+
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// SceneBuilder
+
+SceneBuilder::SceneBuilder(double dp, int layers, BedProfile bed, double lattice_x0)
+    : dp_(dp), layers_(layers), bed_(std::move(bed)), lattice_x0_(lattice_x0) {}
+
+void SceneBuilder::require_bed(double x0, double x1) {
+  bed_from_ = std::min(bed_from_, std::min(x0, x1));
+  bed_to_ = std::max(bed_to_, std::max(x0, x1));
+}
+
+std::vector<std::array<double, 2>> SceneBuilder::paddle_columns(double x_face, double z_top) const {
+  std::vector<std::array<double, 2>> rest;
+  for (int k = 0; k < layers_; ++k) {
+    const double x = x_face - (k + 0.5) * dp_;
+    const double base = bed_.at(x);
+    for (int j = 0; base + (j + 0.5) * dp_ < z_top + kTiny; ++j) rest.push_back({x, base + (j + 0.5) * dp_});
+  }
+  return rest;
+}
+
+void SceneBuilder::add_body(std::string name, const std::vector<std::array<double, 2>>& rest,
+                            std::unique_ptr<PrescribedMotion> motion) {
+  bodies_.push_back({std::move(name), rest, std::move(motion)});
+}
+
+void SceneBuilder::add_wall(double x_face, double z_top, int side) {
+  for (int k = 0; k < layers_; ++k) {
+    const double x = x_face + side * (k + 0.5) * dp_;
+    const double base = bed_.at(x);
+    wall_columns_.push_back(x);
+    for (int j = -layers_; base + (j + 0.5) * dp_ < z_top + kTiny; ++j)
+      fixed_.push_back({x, base + (j + 0.5) * dp_});
+  }
+}
+
+void SceneBuilder::add_structure(const std::vector<std::array<double, 2>>& polygon) {
+  structures_.push_back(polygon);
+  double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
+  for (const auto& v : polygon) {
+    x0 = std::min(x0, v[0]);
+    x1 = std::max(x1, v[0]);
+    z0 = std::min(z0, v[1]);
+    z1 = std::max(z1, v[1]);
+  }
+  const long i0 = static_cast<long>(std::floor((x0 - lattice_x0_) / dp_)) - 1;
+  const long i1 = static_cast<long>(std::ceil((x1 - lattice_x0_) / dp_)) + 1;
+  const long j0 = static_cast<long>(std::floor(z0 / dp_)) - 1;
+  const long j1 = static_cast<long>(std::ceil(z1 / dp_)) + 1;
+  for (long i = i0; i <= i1; ++i)
+    for (long j = j0; j <= j1; ++j) {
+      const double x = lattice_x0_ + (i + 0.5) * dp_, z = (j + 0.5) * dp_;
+      if (!inside_polygon(polygon, x, z)) continue;
+      if (distance_to_polygon(polygon, x, z) > layers_ * dp_) continue;  // hollow inside
+      if (z < bed_.at(x) + 0.5 * dp_ - kTiny) continue;  // the bed layers are below
+      fixed_.push_back({x, z});
+    }
+}
+
+void SceneBuilder::add_fluid(double x_min, double x_max, double z_min, double z_max) {
+  const long i0 = static_cast<long>(std::ceil((x_min - lattice_x0_) / dp_ - kTiny));
+  const long i1 = static_cast<long>(std::floor((x_max - lattice_x0_) / dp_ + kTiny));  // exclusive
+  for (long i = i0; i < i1; ++i) {
+    const double x = lattice_x0_ + (i + 0.5) * dp_;
+    const double base = std::max(bed_.at(x), z_min);
+    const long count = static_cast<long>(std::floor((z_max - base) / dp_ + kTiny));
+    if (count <= 0) continue;
+    const double surface = base + count * dp_;
+    deepest_water_ = std::max(deepest_water_, surface - bed_.at(x));
+    for (long j = 0; j < count; ++j) fluid_.push_back({x, base + (j + 0.5) * dp_, surface});
+  }
+}
+
+Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
+  // Bed columns on the lattice, except under walls (they carry their own).
+  if (bed_from_ <= bed_to_) {
+    const long i0 = static_cast<long>(std::floor((bed_from_ - lattice_x0_) / dp_));
+    const long i1 = static_cast<long>(std::ceil((bed_to_ - lattice_x0_) / dp_));
+    for (long i = i0; i < i1; ++i) {
+      const double x = lattice_x0_ + (i + 0.5) * dp_;
+      const bool under_wall = std::any_of(wall_columns_.begin(), wall_columns_.end(),
+                                          [&](double w) { return std::fabs(w - x) < 0.75 * dp_; });
+      if (under_wall) continue;
+      for (int k = 0; k < layers_; ++k) fixed_.push_back({x, bed_.at(x) - (k + 0.5) * dp_});
+    }
+  }
+
+  std::vector<std::array<double, 2>> boundary = fixed_;
+  for (const auto& b : bodies_) boundary.insert(boundary.end(), b.rest.begin(), b.rest.end());
+  if (fluid_.empty()) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
+
+  // Fluid overlapping a boundary particle or inside a structure is dropped.
+  const PointHash hash(boundary, dp_);
+  std::vector<Fluid> fluid;
+  fluid.reserve(fluid_.size());
+  const double min_gap2 = 0.5 * dp_ * 0.5 * dp_ * (1 - 1e-6);
+  for (const Fluid& f : fluid_) {
+    bool keep = true;
+    for (const auto& poly : structures_)
+      if (inside_polygon(poly, f.x, f.z) || distance_to_polygon(poly, f.x, f.z) < 0.5 * dp_ - kTiny) keep = false;
+    if (keep)
+      hash.near(f.x, f.z, [&](std::size_t, double bx, double bz) {
+        if ((bx - f.x) * (bx - f.x) + (bz - f.z) * (bz - f.z) < min_gap2) keep = false;
+      });
+    if (keep) fluid.push_back(f);
+  }
+
+  Scene scene;
+  scene.physics = physics;
+  scene.particle_spacing = dp_;
+  const double g = physics.gravity, rho0 = physics.reference_density;
+  const double depth = physics.reference_depth > 0 ? physics.reference_depth : deepest_water_;
+  scene.sound_speed = physics.coefsound * std::sqrt(g * depth);
+  const TaitEquationOfState eos = TaitEquationOfState::make(rho0, scene.sound_speed);
+
+  const std::size_t nb = boundary.size(), n = nb + fluid.size();
+  scene.boundary_count = static_cast<int>(nb);
+  scene.particles.resize(n);
+  ParticleArrays& p = scene.particles;
+  std::fill(p.vx.begin(), p.vx.end(), 0.0);
+  std::fill(p.vz.begin(), p.vz.end(), 0.0);
+  for (std::size_t i = 0; i < nb; ++i) {
+    p.x[i] = boundary[i][0];
+    p.z[i] = boundary[i][1];
+  }
+  std::vector<std::array<double, 2>> fluid_points(fluid.size());
+  for (std::size_t k = 0; k < fluid.size(); ++k) {
+    p.x[nb + k] = fluid[k].x;
+    p.z[nb + k] = fluid[k].z;
+    p.density[nb + k] = eos.density_at_pressure(rho0 * g * (fluid[k].surface - fluid[k].z));
+    fluid_points[k] = {fluid[k].x, fluid[k].z};
+  }
+  // Boundary particles start hydrostatic under the water above them (DBC
+  // then holds still water from the first step): the surface of the nearest
+  // fluid column within reach of the kernel and the wall thickness.
+  const double reach = (layers_ + 1) * dp_ + 2.0 * physics.coefh * std::sqrt(2.0) * dp_;
+  const PointHash fluid_hash(fluid_points, reach);
+  for (std::size_t i = 0; i < nb; ++i) {
+    double best = std::numeric_limits<double>::infinity(), surface = -1e300;
+    fluid_hash.near(p.x[i], p.z[i], [&](std::size_t k, double fx, double fz) {
+      const double d2 = (fx - p.x[i]) * (fx - p.x[i]) + (fz - p.z[i]) * (fz - p.z[i]);
+      if (d2 < best && d2 < reach * reach) {
+        best = d2;
+        surface = fluid[k].surface;
+      }
+    });
+    p.density[i] = surface > p.z[i] ? eos.density_at_pressure(rho0 * g * (surface - p.z[i])) : rho0;
+  }
+  for (std::size_t i = 0; i < n; ++i) p.pressure[i] = eos.pressure(p.density[i]);
+
+  Body fixed;
+  fixed.name = "fixed";
+  fixed.begin = 0;
+  fixed.end = static_cast<int>(fixed_.size());
+  scene.bodies.push_back(std::move(fixed));
+  int begin = static_cast<int>(fixed_.size());
+  for (auto& b : bodies_) {
+    Body body;
+    body.name = b.name;
+    body.begin = begin;
+    body.end = begin + static_cast<int>(b.rest.size());
+    for (const auto& r : b.rest) {
+      body.rest_x.push_back(r[0]);
+      body.rest_z.push_back(r[1]);
+    }
+    body.motion = std::move(b.motion);
+    begin = body.end;
+    scene.bodies.push_back(std::move(body));
+  }
+
+  // Domain box: every particle with a margin for moving bodies and splashes.
+  double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
+  for (std::size_t i = 0; i < n; ++i) {
+    x0 = std::min(x0, p.x[i]);
+    x1 = std::max(x1, p.x[i]);
+    z0 = std::min(z0, p.z[i]);
+    z1 = std::max(z1, p.z[i]);
+  }
+  const double h = physics.coefh * std::sqrt(2.0) * dp_;
+  const double margin = std::max(4.0 * h, 0.05 * (x1 - x0));
+  scene.x_min = x0 - margin;
+  scene.x_max = x1 + margin;
+  scene.z_min = z0 - 4.0 * h;
+  scene.z_max = std::max(z_top, z1 + 4.0 * h);
+  return scene;
+}
+
+// ---------------------------------------------------------------------------
+// Case file
+
+namespace {
+
+BedProfile read_two_columns(const std::string& path, const std::string& field) {
+  std::ifstream in(path);
+  if (!in) throw InputError(input_message(path, field, "a readable two-column file x z (m)"));
+  BedProfile bed;
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    const auto hash = line.find('#');
+    if (hash != std::string::npos) line.erase(hash);
+    std::istringstream s(line);
+    double x, z;
+    if (!(s >> x)) continue;
+    if (!(s >> z))
+      throw InputError(input_message(path, "line " + std::to_string(number), "two numbers x z (m)"));
+    bed.x.push_back(x);
+    bed.z.push_back(z);
+  }
+  return bed;
+}
+
+BedProfile read_bed(const CaseTable& t, const CaseFile& file) {
+  int sources = int(t.has("z")) + int(t.has("points")) + int(t.has("file")) + int(t.has("boundary_file"));
+  if (sources != 1) t.fail("z", "exactly one of z (flat bed), points, file or boundary_file");
+  BedProfile bed;
+  std::string origin = file.file_name();
+  std::string field = t.path("points");
+  if (t.has("z")) {
+    bed.x = {0.0};
+    bed.z = {t.required_number("z")};
+  } else if (t.has("points")) {
+    for (const auto& pt : t.pairs("points")) {
+      bed.x.push_back(pt[0]);
+      bed.z.push_back(pt[1]);
+    }
+  } else if (t.has("file")) {
+    origin = file.resolve(t.required_string("file"));
+    field = "bed profile";
+    bed = read_two_columns(origin, t.path("file"));
+  } else {
+    origin = file.resolve(t.required_string("boundary_file"));
+    field = "bed_x/bed_z";
+    const boundary::BoundaryData data = boundary::read_file(origin);
+    bed.x = data.header.bed_x;
+    bed.z = data.header.bed_z;
+  }
+  const double shift = t.number("x_shift", 0.0);
+  for (double& x : bed.x) x += shift;
+  if (bed.x.empty()) throw InputError(input_message(origin, field, "at least one bed point"));
+  for (std::size_t i = 1; i < bed.x.size(); ++i)
+    if (!(bed.x[i] > bed.x[i - 1]))
+      throw InputError(input_message(origin, field, "bed x strictly increasing (point " +
+                                                         std::to_string(i) + ")"));
+  for (std::size_t i = 0; i < bed.x.size(); ++i)
+    if (!std::isfinite(bed.x[i]) || !std::isfinite(bed.z[i]))
+      throw InputError(input_message(origin, field, "finite bed coordinates"));
+  return bed;
+}
+
+}  // namespace
+
+PhysicsOptions read_physics(const CaseTable& t) {
+  PhysicsOptions ph;
+  ph.gravity = t.number("gravity", ph.gravity, Range::positive());
+  ph.reference_density = t.number("density", ph.reference_density, Range::positive());
+  ph.kernel = t.choice("kernel", "wendland", {"wendland", "cubic_spline"}) == "wendland"
+                  ? KernelType::kWendlandC2
+                  : KernelType::kCubicSpline;
+  ph.coefh = t.number("coefh", ph.coefh, Range::closed(0.5, 3.0));
+  ph.coefsound = t.number("coefsound", ph.coefsound, Range::closed(1.0, 100.0));
+  ph.reference_depth = t.number("reference_depth", 0.0, Range::non_negative());
+  ph.cfl = t.number("cfl", ph.cfl, {0.0, 1.0, true});
+  ph.viscosity = t.choice("viscosity", "artificial", {"artificial", "laminar"}) == "artificial"
+                     ? ViscosityType::kArtificial
+                     : ViscosityType::kLaminar;
+  ph.alpha = t.number("alpha", ph.alpha, Range::closed(0.0, 1.0));
+  ph.kinematic_viscosity = t.number("kinematic_viscosity", ph.kinematic_viscosity, Range::non_negative());
+  ph.boundary_viscosity_factor =
+      t.number("boundary_viscosity_factor", ph.boundary_viscosity_factor, Range::closed(0.0, 10.0));
+  const std::string diffusion = t.choice("density_diffusion", "fourtakas", {"none", "molteni", "fourtakas"});
+  ph.density_diffusion = diffusion == "none"      ? DensityDiffusionType::kNone
+                         : diffusion == "molteni" ? DensityDiffusionType::kMolteniColagrossi
+                                                  : DensityDiffusionType::kFourtakas;
+  ph.delta = t.number("delta", ph.delta, Range::closed(0.0, 1.0));
+  ph.boundary_layers = static_cast<int>(t.integer("boundary_layers", ph.boundary_layers, 1, 8));
+  ph.reorder_interval = static_cast<int>(t.integer("reorder_interval", ph.reorder_interval, 1, 100000));
+  return ph;
+}
+
+void create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/, SceneBuilder& builder,
+                              double wall_top) {
+  int index = 0;
+  for (const CaseTable& t : root.tables("piston")) {
+    const double x = t.required_number("x");
+    const double stroke = t.required_number("stroke", Range::non_negative());
+    const double period = t.required_number("period", Range::positive());
+    const double ramp = t.number("ramp", 2.0 * period, Range::positive());
+    const double top = t.number("top", wall_top);
+    const std::string name = t.string("name", "piston" + std::to_string(index++));
+    builder.add_body(name, builder.paddle_columns(x, top),
+                     std::make_unique<PistonMotion>(stroke, period, ramp));
+    builder.require_bed(x - 0.5 * stroke - (builder.boundary_layers() + 2) * builder.particle_spacing(),
+                        x + 0.5 * stroke);
+  }
+}
+
+CaseSetup load_case(const std::string& path) {
+  const auto file = CaseFile::load(path);
+  return load_case(*file);
+}
+
+CaseSetup load_case(const CaseFile& file) {
+  CaseSetup setup;
+  setup.case_path = file.file_name();
+  setup.case_text = file.text();
+  const CaseTable root = file.root();
+  setup.title = root.string("title", "sph_nearshore run");
+
+  const CaseTable sim = root.table("simulation");
+  const double dp = sim.required_number("dp", Range::positive());
+  setup.duration = sim.required_number("duration", Range::positive());
+
+  const auto physics_table = root.optional_table("physics");
+  PhysicsOptions physics = physics_table ? read_physics(*physics_table) : PhysicsOptions{};
+
+  const CaseTable domain = root.table("domain");
+  const double x_min = domain.required_number("x_min");
+  const double x_max = domain.required_number("x_max");
+  if (!(x_max > x_min + 4 * dp)) domain.fail("x_max", "x_max > x_min + 4 dp");
+  const bool left_wall = domain.boolean("left_wall", true);
+  const bool right_wall = domain.boolean("right_wall", true);
+
+  setup.bed = read_bed(root.table("seabed"), file);
+  double bed_low = *std::min_element(setup.bed.z.begin(), setup.bed.z.end());
+  const double wall_top = domain.required_number("wall_top");
+  if (!(wall_top > setup.bed.at(x_min) && wall_top > setup.bed.at(x_max)))
+    domain.fail("wall_top", "a wall top above the bed at x_min and x_max");
+  const double top = domain.number("top", wall_top + 0.5 * (wall_top - bed_low));
+  if (!(top >= wall_top)) domain.fail("top", "a domain top at or above wall_top");
+
+  SceneBuilder builder(dp, physics.boundary_layers, setup.bed, x_min);
+  builder.require_bed(x_min, x_max);
+  if (left_wall) builder.add_wall(x_min, wall_top, -1);
+  if (right_wall) builder.add_wall(x_max, wall_top, +1);
+
+  for (const CaseTable& t : root.tables("structure")) {
+    const auto polygon = t.pairs("polygon");
+    if (polygon.size() < 3) t.fail("polygon", "a closed polygon of at least 3 [x, z] points");
+    builder.add_structure(polygon);
+  }
+  create_prescribed_bodies(root, file, builder, wall_top);
+
+  const auto fluids = root.tables("fluid");
+  if (fluids.empty()) root.fail("fluid", "at least one [[fluid]] block");
+  std::vector<std::array<double, 4>> boxes;
+  for (const CaseTable& t : fluids) {
+    const double fx0 = t.number("x_min", x_min), fx1 = t.number("x_max", x_max);
+    const double fz0 = t.number("z_min", -std::numeric_limits<double>::infinity());
+    const double fz1 = t.required_number("z_max");
+    if (!(fx1 > fx0)) t.fail("x_max", "x_max > x_min");
+    if (fx0 < x_min - kTiny || fx1 > x_max + kTiny)
+      t.fail("x_min", "a fluid block inside the domain [" + std::to_string(x_min) + ", " +
+                          std::to_string(x_max) + "] m");
+    for (const auto& b : boxes)
+      if (fx0 < b[1] - kTiny && b[0] < fx1 - kTiny && std::max(fz0, -1e300) < b[3] - kTiny && b[2] < fz1 - kTiny)
+        t.fail("x_min", "fluid blocks that do not overlap");
+    boxes.push_back({fx0, fx1, fz0, fz1});
+    builder.add_fluid(fx0, fx1, fz0, fz1);
+  }
+
+  for (const CaseTable& t : root.tables("damping")) {
+    DampingZone zone;
+    zone.start = t.required_number("x_start");
+    zone.end = t.required_number("x_end");
+    zone.rate = t.number("rate", zone.rate, Range::positive());
+    if (zone.start == zone.end) t.fail("x_end", "x_end different from x_start");
+    setup.scene.damping.push_back(zone);
+  }
+
+  const auto output = root.optional_table("output");
+  setup.snapshot_interval = output ? output->number("snapshot_interval", 0.0, Range::non_negative()) : 0.0;
+  setup.gauge_interval = output ? output->number("gauge_interval", 0.01, Range::positive()) : 0.01;
+
+  std::map<std::string, int> names;
+  for (const CaseTable& t : root.tables("gauge")) {
+    GaugeSpec g;
+    g.name = t.required_string("name");
+    if (names[g.name]++) t.fail("name", "a gauge name used once ('" + g.name + "' repeats)");
+    const std::string type = t.choice("type", "elevation", {"elevation", "velocity", "pressure"});
+    g.type = type == "elevation" ? GaugeType::kElevation
+             : type == "velocity" ? GaugeType::kVelocity
+                                  : GaugeType::kPressure;
+    g.x = t.required_number("x");
+    g.z = g.type == GaugeType::kElevation ? 0.0 : t.required_number("z");
+    setup.gauges.push_back(g);
+  }
+
+  file.finish();
+  auto damping = std::move(setup.scene.damping);
+  setup.scene = builder.finish(physics, top);
+  setup.scene.damping = std::move(damping);
+  for (const GaugeSpec& g : setup.gauges)
+    if (g.x < setup.scene.x_min || g.x > setup.scene.x_max)
+      throw InputError(input_message(file.file_name(), "gauge." + g.name + ".x", "a position inside the domain"));
+  return setup;
+}
+
+}  // namespace hycoast::sph

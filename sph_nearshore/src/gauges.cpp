@@ -1,0 +1,134 @@
+#include "hycoast/sph/gauges.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <netcdf.h>
+
+#include "hycoast/sph/interaction_setup.hpp"
+#include "hycoast/sph/interpolation.hpp"
+#include "hycoast/timeseries_writer.hpp"
+
+namespace hycoast::sph {
+
+GaugeSampler::GaugeSampler(std::vector<GaugeSpec> gauges, BedProfile bed)
+    : gauges_(std::move(gauges)), bed_(std::move(bed)) {}
+
+std::vector<GaugeSpec> GaugeSampler::of_type(GaugeType type) const {
+  std::vector<GaugeSpec> out;
+  for (const GaugeSpec& g : gauges_)
+    if (g.type == type) out.push_back(g);
+  return out;
+}
+
+GaugeReading GaugeSampler::sample(Solver& solver) const {
+  solver.refresh();
+  const ParticleView p = solver.particle_view();
+  const CellGridView grid = solver.grid_view();
+  const double rho0 = solver.physics().reference_density;
+  const double step = 0.25 * solver.particle_spacing();
+  const double top = solver.scene().z_max;
+  GaugeReading r;
+  with_kernel(solver.physics(), solver.smoothing_length(), [&](const auto& kernel) {
+    for (const GaugeSpec& g : gauges_) {
+      switch (g.type) {
+        case GaugeType::kElevation: {
+          // Walk up from the bed: the surface is where the summed mass, having
+          // been above rho0/2 in the water, first drops below it again.
+          const double bed = bed_.at(g.x);
+          const double half = 0.5 * rho0;
+          bool wet = false;
+          double previous_z = bed, previous_mass = 0, surface = bed;
+          for (double z = bed; z <= top; z += step) {
+            const double mass = interpolate_fluid(kernel, p, grid, g.x, z).mass;
+            if (mass >= half) {
+              wet = true;
+            } else if (wet) {
+              surface = previous_z + (previous_mass - half) / (previous_mass - mass) * (z - previous_z);
+              break;
+            }
+            previous_z = z;
+            previous_mass = mass;
+            if (wet) surface = z;
+          }
+          r.surface.push_back(surface);
+          r.depth.push_back(surface - bed);
+          break;
+        }
+        case GaugeType::kVelocity: {
+          const PointSums s = interpolate_fluid(kernel, p, grid, g.x, g.z);
+          const bool wet = s.shepard >= 0.5;
+          r.u.push_back(wet ? s.vx / s.shepard : NC_FILL_DOUBLE);
+          r.w.push_back(wet ? s.vz / s.shepard : NC_FILL_DOUBLE);
+          break;
+        }
+        case GaugeType::kPressure: {
+          const PointSums s = interpolate_fluid(kernel, p, grid, g.x, g.z);
+          r.pressure.push_back(s.shepard >= 0.1 ? s.pressure / s.shepard : 0.0);
+          break;
+        }
+      }
+    }
+  });
+  return r;
+}
+
+namespace {
+std::vector<TimeseriesStation> stations(const std::vector<GaugeSpec>& gauges) {
+  std::vector<TimeseriesStation> out;
+  for (const GaugeSpec& g : gauges) out.push_back({g.name, g.x, g.z});
+  return out;
+}
+std::vector<double> join(const std::vector<double>& a, const std::vector<double>& b) {
+  std::vector<double> out = a;
+  out.insert(out.end(), b.begin(), b.end());
+  return out;
+}
+}  // namespace
+
+GaugeFiles::GaugeFiles(const std::string& directory, const GaugeSampler& sampler,
+                       const std::map<std::string, std::string>& attributes) {
+  const auto elevation = sampler.of_type(GaugeType::kElevation);
+  const auto velocity = sampler.of_type(GaugeType::kVelocity);
+  const auto pressure = sampler.of_type(GaugeType::kPressure);
+  if (!elevation.empty()) {
+    paths_.push_back(directory + "/gauges_elevation.nc");
+    elevation_ = std::make_unique<TimeseriesWriter>(
+        paths_.back(), stations(elevation),
+        std::vector<TimeseriesVariable>{
+            {"surface_elevation", "free-surface elevation above z = 0 (still water level)", "sea_surface_height_above_mean_sea_level", "m"},
+            {"water_depth", "water depth above the bed", "sea_floor_depth_below_sea_surface", "m"}},
+        attributes);
+  }
+  if (!velocity.empty()) {
+    paths_.push_back(directory + "/gauges_velocity.nc");
+    velocity_ = std::make_unique<TimeseriesWriter>(
+        paths_.back(), stations(velocity),
+        std::vector<TimeseriesVariable>{{"velocity_x", "horizontal velocity", "sea_water_x_velocity", "m s-1"},
+                                        {"velocity_z", "vertical velocity", "upward_sea_water_velocity", "m s-1"}},
+        attributes);
+  }
+  if (!pressure.empty()) {
+    paths_.push_back(directory + "/gauges_pressure.nc");
+    pressure_ = std::make_unique<TimeseriesWriter>(
+        paths_.back(), stations(pressure),
+        std::vector<TimeseriesVariable>{{"pressure", "gauge pressure (above atmospheric)", "sea_water_pressure", "Pa"}},
+        attributes);
+  }
+}
+
+GaugeFiles::~GaugeFiles() = default;
+
+void GaugeFiles::append(double time, const GaugeReading& r) {
+  if (elevation_) elevation_->append(time, join(r.surface, r.depth));
+  if (velocity_) velocity_->append(time, join(r.u, r.w));
+  if (pressure_) pressure_->append(time, r.pressure);
+}
+
+void GaugeFiles::close() {
+  if (elevation_) elevation_->close();
+  if (velocity_) velocity_->close();
+  if (pressure_) pressure_->close();
+}
+
+}  // namespace hycoast::sph

@@ -1,0 +1,25 @@
+#include "hycoast/sph/physics_options.hpp"
+
+#include <sstream>
+
+namespace hycoast::sph {
+
+std::string PhysicsOptions::describe() const {
+  std::ostringstream s;
+  s << (kernel == KernelType::kWendlandC2 ? "Wendland C2" : "cubic spline") << " kernel (h/dp "
+    << coefh * 1.4142135623730951 << "), ";
+  if (viscosity == ViscosityType::kArtificial)
+    s << "artificial viscosity alpha " << alpha;
+  else
+    s << "laminar viscosity nu " << kinematic_viscosity << " m2/s";
+  s << " (boundary x" << boundary_viscosity_factor << "), ";
+  switch (density_diffusion) {
+    case DensityDiffusionType::kNone: s << "no density diffusion"; break;
+    case DensityDiffusionType::kMolteniColagrossi: s << "delta-SPH Molteni-Colagrossi " << delta; break;
+    case DensityDiffusionType::kFourtakas: s << "delta-SPH Fourtakas " << delta; break;
+  }
+  s << ", DBC " << boundary_layers << " layers, coefsound " << coefsound << ", CFL " << cfl;
+  return s.str();
+}
+
+}  // namespace hycoast::sph

@@ -1,0 +1,305 @@
+#include "hycoast/sph/solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "hycoast/input_error.hpp"
+#include "hycoast/sph/equation_of_state.hpp"
+#include "hycoast/sph/symplectic.hpp"
+
+namespace hycoast::sph {
+
+void ParticleArrays::resize(std::size_t n) {
+  x.resize(n);
+  z.resize(n);
+  vx.resize(n);
+  vz.resize(n);
+  density.resize(n);
+  pressure.resize(n);
+}
+
+// ---------------------------------------------------------------------------
+// Cell list
+
+void CellList::configure(double x_min, double x_max, double z_min, double z_max, double cell_size) {
+  inverse_cell_size_ = 1.0 / cell_size;
+  origin_x_ = x_min - cell_size;
+  origin_z_ = z_min - cell_size;
+  nx_ = static_cast<int>(std::floor((x_max - x_min) / cell_size)) + 3;
+  nz_ = static_cast<int>(std::floor((z_max - z_min) / cell_size)) + 3;
+  cell_start_.assign(static_cast<std::size_t>(nx_) * nz_ + 1, 0);
+}
+
+CellGridView CellList::view() const {
+  CellGridView g;
+  g.origin_x = origin_x_;
+  g.origin_z = origin_z_;
+  g.inverse_cell_size = real(inverse_cell_size_);
+  g.nx = nx_;
+  g.nz = nz_;
+  g.cell_start = cell_start_.data();
+  g.sorted = sorted_.data();
+  return g;
+}
+
+// Counting sort by cell, stable in particle order (deterministic).
+void CellList::build(const position_t* x, const position_t* z, int count) {
+  cell_of_.resize(count);
+  sorted_.resize(count);
+  const CellGridView g = view();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < count; ++i) cell_of_[i] = g.cell_z(z[i]) * nx_ + g.cell_x(x[i]);
+  std::fill(cell_start_.begin(), cell_start_.end(), 0);
+  for (int i = 0; i < count; ++i) ++cell_start_[cell_of_[i] + 1];
+  for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  std::vector<int>& cursor = scratch_;
+  cursor.assign(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < count; ++i) sorted_[cursor[cell_of_[i]]++] = i;
+}
+
+// ---------------------------------------------------------------------------
+// Solver
+
+Solver::Solver(Scene scene) : scene_(std::move(scene)) {
+  p_ = std::move(scene_.particles);
+  scene_.particles = ParticleArrays{};
+  const PhysicsOptions& ph = scene_.physics;
+  smoothing_length_ = ph.coefh * std::sqrt(2.0) * scene_.particle_spacing;
+  mass_ = ph.reference_density * scene_.particle_spacing * scene_.particle_spacing;
+  cells_.configure(scene_.x_min, scene_.x_max, scene_.z_min, scene_.z_max, 2.0 * smoothing_length_);
+  const std::size_t n = p_.size();
+  ax_.resize(n);
+  az_.resize(n);
+  drho_.resize(n);
+  viscous_rate_.resize(n);
+  neighbours_.resize(n);
+  update_bodies(0.0);
+}
+
+Solver::~Solver() = default;
+
+ParticleView Solver::particle_view() const {
+  ParticleView v;
+  v.count = particle_count();
+  v.boundary_count = boundary_count();
+  v.mass = real(mass_);
+  v.x = p_.x.data();
+  v.z = p_.z.data();
+  v.vx = p_.vx.data();
+  v.vz = p_.vz.data();
+  v.density = p_.density.data();
+  v.pressure = p_.pressure.data();
+  return v;
+}
+
+void Solver::refresh() {
+  if (fresh_) return;
+  cells_.build(p_.x.data(), p_.z.data(), particle_count());
+  compute_pressure();
+  fresh_ = true;
+}
+
+void Solver::compute_pressure() {
+  const TaitEquationOfState eos =
+      TaitEquationOfState::make(real(scene_.physics.reference_density), real(scene_.sound_speed));
+  const int n = particle_count();
+  real* pressure = p_.pressure.data();
+  const real* density = p_.density.data();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) pressure[i] = eos.pressure(density[i]);
+}
+
+void Solver::interact() {
+  refresh();
+  const int n = particle_count();
+  DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
+  compute_interactions_cpu(scene_.physics, smoothing_length_, scene_.sound_speed, particle_view(),
+                           cells_.view(), d);
+  std::int64_t pairs = 0;
+#pragma omp parallel for schedule(static) reduction(+ : pairs)
+  for (int i = 0; i < n; ++i) pairs += neighbours_[i];
+  interactions_ += double(pairs);
+}
+
+void Solver::update_bodies(double t) {
+  for (Body& body : scene_.bodies) {
+    if (!body.motion) continue;
+    const std::size_t count = body.rest_x.size();
+    motion_x_.resize(count);
+    motion_z_.resize(count);
+    motion_vx_.resize(count);
+    motion_vz_.resize(count);
+    body.motion->evaluate(t, count, body.rest_x.data(), body.rest_z.data(), motion_x_.data(),
+                          motion_z_.data(), motion_vx_.data(), motion_vz_.data());
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t i = body.begin + k;
+      p_.x[i] = motion_x_[k];
+      p_.z[i] = motion_z_[k];
+      p_.vx[i] = real(motion_vx_[k]);
+      p_.vz[i] = real(motion_vz_[k]);
+    }
+  }
+}
+
+// Fluid particles that left the domain box, turned non-finite or reached an
+// unphysical density (outside 0.7..1.3 rho0, DualSPHysics' RhopOut limits)
+// are removed, in order, and counted.
+void Solver::remove_lost_fluid() {
+  const int n = particle_count();
+  const int nb = boundary_count();
+  const double rho0 = scene_.physics.reference_density;
+  const Scene& s = scene_;
+  auto lost = [&](int i) {
+    const double x = p_.x[i], z = p_.z[i], rho = p_.density[i];
+    return !(x >= s.x_min && x <= s.x_max && z >= s.z_min && z <= s.z_max &&
+             std::isfinite(double(p_.vx[i])) && std::isfinite(double(p_.vz[i])) &&
+             rho >= 0.7 * rho0 && rho <= 1.3 * rho0);
+  };
+  int any = 0;
+#pragma omp parallel for schedule(static) reduction(+ : any)
+  for (int i = nb; i < n; ++i) any += lost(i) ? 1 : 0;
+  if (any == 0) return;
+  int w = nb;
+  for (int i = nb; i < n; ++i) {
+    if (lost(i)) continue;
+    p_.x[w] = p_.x[i];
+    p_.z[w] = p_.z[i];
+    p_.vx[w] = p_.vx[i];
+    p_.vz[w] = p_.vz[i];
+    p_.density[w] = p_.density[i];
+    ++w;
+  }
+  removed_ += n - w;
+  p_.resize(w);
+  fresh_ = false;
+  if (w == nb) throw NumericalError("every fluid particle left the domain or became non-finite at t = " +
+                                    std::to_string(time_) + " s");
+}
+
+// Fluid particles are renumbered in cell order so that neighbours are near in
+// memory (the neighbour walk then reads nearly contiguous data; the GPU backend
+// relies on the same order for coalesced loads). Boundary particles keep their
+// order: bodies stay contiguous.
+void Solver::reorder_fluid() {
+  cells_.build(p_.x.data(), p_.z.data(), particle_count());
+  const int nb = boundary_count();
+  std::vector<int> order;
+  order.reserve(fluid_count());
+  for (int i : cells_.sorted())
+    if (i >= nb) order.push_back(i);
+  auto permute = [&](auto& v) {
+    auto copy = v;
+    for (std::size_t k = 0; k < order.size(); ++k) v[nb + k] = copy[order[k]];
+  };
+  permute(p_.x);
+  permute(p_.z);
+  permute(p_.vx);
+  permute(p_.vz);
+  permute(p_.density);
+  fresh_ = false;
+}
+
+void Solver::apply_damping(double dt) {
+  const int n = particle_count();
+  for (const DampingZone& zone : scene_.damping) {
+    const double length = zone.end - zone.start;
+#pragma omp parallel for schedule(static)
+    for (int i = boundary_count(); i < n; ++i) {
+      const double s = (p_.x[i] - zone.start) / length;
+      if (s <= 0.0) continue;
+      const double s1 = std::min(s, 1.0);
+      const double factor = std::max(0.0, 1.0 - dt * zone.rate * s1 * s1);
+      p_.vx[i] *= real(factor);
+      p_.vz[i] *= real(factor);
+    }
+  }
+}
+
+void Solver::step(double max_dt) {
+  remove_lost_fluid();
+  const int interval = std::max(1, scene_.physics.reorder_interval);
+  if (steps_ % interval == 0) reorder_fluid();
+  const int n = particle_count();
+  const int nb = boundary_count();
+  const real rho0 = real(scene_.physics.reference_density);
+  const TaitEquationOfState eos = TaitEquationOfState::make(rho0, real(scene_.sound_speed));
+
+  // Stage 1: derivatives at t^n and the time step (Monaghan & Kos 1999).
+  interact();
+  real max_accel2 = 0, max_rho = 0, max_rate = 0;
+#pragma omp parallel for schedule(static) reduction(max : max_accel2, max_rho, max_rate)
+  for (int i = 0; i < n; ++i) {
+    if (i >= nb) max_accel2 = std::max(max_accel2, ax_[i] * ax_[i] + az_[i] * az_[i]);
+    max_rho = std::max(max_rho, p_.density[i]);
+    max_rate = std::max(max_rate, viscous_rate_[i]);
+  }
+  double dt = monaghan_kos_time_step(real(scene_.physics.cfl), real(smoothing_length_),
+                                     std::sqrt(max_accel2), eos.local_sound_speed(max_rho), max_rate);
+  dt = std::min(dt, max_dt);
+  if (!std::isfinite(dt) || dt <= 1e-12 * smoothing_length_ / scene_.sound_speed) {
+    std::ostringstream m;
+    m << "time step collapsed to " << dt << " s at t = " << time_ << " s (step " << steps_
+      << "): the flow became unstable";
+    throw NumericalError(m.str());
+  }
+
+  // Predictor.
+  x0_ = p_.x;
+  z0_ = p_.z;
+  vx0_ = p_.vx;
+  vz0_ = p_.vz;
+  rho0_ = p_.density;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (i < nb) {
+      p_.density[i] = clamp_boundary_density(rho0_[i] + real(0.5 * dt) * drho_[i], rho0);
+      continue;
+    }
+    const ParticleState s = symplectic_predict_fluid({x0_[i], z0_[i], vx0_[i], vz0_[i], rho0_[i]},
+                                                     ax_[i], az_[i], drho_[i], real(dt));
+    p_.x[i] = s.x;
+    p_.z[i] = s.z;
+    p_.vx[i] = s.vx;
+    p_.vz[i] = s.vz;
+    p_.density[i] = s.density;
+  }
+  update_bodies(time_ + 0.5 * dt);
+  fresh_ = false;
+
+  // Stage 2: derivatives at t^{n+1/2}, corrector.
+  interact();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < n; ++i) {
+    if (i < nb) {
+      p_.density[i] = clamp_boundary_density(
+          symplectic_correct_density(rho0_[i], p_.density[i], drho_[i], real(dt)), rho0);
+      continue;
+    }
+    const ParticleState s = symplectic_correct_fluid({x0_[i], z0_[i], vx0_[i], vz0_[i], rho0_[i]},
+                                                     p_.density[i], ax_[i], az_[i], drho_[i], real(dt));
+    p_.x[i] = s.x;
+    p_.z[i] = s.z;
+    p_.vx[i] = s.vx;
+    p_.vz[i] = s.vz;
+    p_.density[i] = s.density;
+  }
+  update_bodies(time_ + dt);
+  apply_damping(dt);
+  time_ += dt;
+  last_dt_ = dt;
+  ++steps_;
+  fresh_ = false;
+}
+
+Energy Solver::energy() const {
+  Energy e;
+  const double g = scene_.physics.gravity;
+  for (int i = boundary_count(); i < particle_count(); ++i) {
+    e.kinetic += 0.5 * mass_ * (double(p_.vx[i]) * p_.vx[i] + double(p_.vz[i]) * p_.vz[i]);
+    e.potential += mass_ * g * p_.z[i];
+  }
+  return e;
+}
+
+}  // namespace hycoast::sph
