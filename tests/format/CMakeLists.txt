@@ -6,3 +6,7 @@ add_dependencies(test_format_boundary boundary_info)
 hycoast_add_gtest(test_format_malformed LABELS format robustness
   SOURCES test_boundary_malformed.cpp TIMEOUT 120)
 add_dependencies(test_format_malformed boundary_info)
+hycoast_add_gtest(test_format_shared_io LABELS format
+  SOURCES test_shared_io.cpp TIMEOUT 60)
+hycoast_add_gtest(test_format_case_file LABELS format robustness
+  SOURCES test_case_file_app.cpp TIMEOUT 60)
