@@ -2,3 +2,7 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/waves/CMakeLists.txt)
   add_subdirectory(waves)
 endif()
+
+hycoast_add_gtest(test_propagator_theory LABELS propagator
+  SOURCES test_dispersion.cpp test_conservation.cpp
+  LIBRARIES hycoast_propagator TIMEOUT 120)

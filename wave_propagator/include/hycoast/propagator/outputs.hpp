@@ -1,0 +1,105 @@
+// Outputs of a propagator run, sampled at a fixed interval: the solver's
+// adaptive steps rarely land on output times, so each output keeps the sampled
+// values of the previous step and interpolates linearly in time (second-order
+// accurate, like the scheme).
+//   GaugeOutput       CF timeSeries NetCDF of eta and depth-averaged u at gauges
+//   BoundaryOutput    the boundary file (interface_format) at hybridization points
+//   StatisticsOutput  zero-crossing H, T and setup along the flume over a window (CSV)
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "hycoast/boundary_file.hpp"
+#include "hycoast/propagator/solver.hpp"
+
+namespace hycoast {
+class TimeseriesWriter;
+}
+
+namespace hycoast::propagator {
+
+// Linear interpolation along the flume of cell-centred and face values.
+double eta_at(const Solver& solver, double x);
+double depth_averaged_u_at(const Solver& solver, double x);
+double layer_u_at(const Solver& solver, double x, int layer);
+double w_at(const Solver& solver, double x, int interface);
+
+class SampledOutput {
+ public:
+  // Records at start, start + interval, ... up to `end` (s).
+  SampledOutput(double interval, double start, double end);
+  virtual ~SampledOutput();
+  // Call once before the first step, then after every step.
+  void begin(const Solver& solver);
+  void after_step(const Solver& solver);
+  // Completes the file (atomic rename); without it no file appears.
+  virtual void finish() = 0;
+
+ protected:
+  virtual void sample(const Solver& solver, std::vector<double>& values) const = 0;
+  virtual void emit(double time, const std::vector<double>& values) = 0;
+
+ private:
+  double interval_, start_, end_;
+  long next_ = 0;  // index of the next output time start + next * interval
+  double previous_time_ = 0.0;
+  std::vector<double> previous_, current_, blended_;
+};
+
+class GaugeOutput final : public SampledOutput {
+ public:
+  GaugeOutput(const std::string& path, const std::vector<double>& gauge_x, double interval, double end,
+              const std::map<std::string, std::string>& attributes);
+  ~GaugeOutput() override;
+  void finish() override;
+
+ protected:
+  void sample(const Solver& solver, std::vector<double>& values) const override;
+  void emit(double time, const std::vector<double>& values) override;
+
+ private:
+  std::vector<double> x_;
+  std::unique_ptr<TimeseriesWriter> writer_;
+};
+
+class BoundaryOutput final : public SampledOutput {
+ public:
+  // `header` carries the stations, the original bed profile and the provenance;
+  // its sigma_interfaces are filled from the solver's layers.
+  BoundaryOutput(const std::string& path, boundary::Header header, const Solver& solver, double interval,
+                 double end);
+  ~BoundaryOutput() override;
+  void finish() override;
+  std::size_t records() const;
+
+ protected:
+  void sample(const Solver& solver, std::vector<double>& values) const override;
+  void emit(double time, const std::vector<double>& values) override;
+
+ private:
+  boundary::Header header_;
+  std::unique_ptr<boundary::BoundaryWriter> writer_;
+  boundary::Record record_;
+};
+
+class StatisticsOutput final : public SampledOutput {
+ public:
+  StatisticsOutput(const std::string& path, const Solver& solver, double interval, double start, double end,
+                   const std::string& title);
+  void finish() override;
+
+ protected:
+  void sample(const Solver& solver, std::vector<double>& values) const override;
+  void emit(double time, const std::vector<double>& values) override;
+
+ private:
+  std::string path_, title_;
+  double interval_, first_time_ = -1.0;
+  std::vector<double> x_, bed_;
+  std::vector<std::vector<double>> series_;  // [cell][sample]
+};
+
+}  // namespace hycoast::propagator
