@@ -2,11 +2,13 @@
 // (measured data, or another model run) and print the metrics as JSON, so that
 // the cases' `compare` targets and the plotting scripts use one implementation.
 //
-//   wave_analysis MODEL.nc REFERENCE.nc [--window T0 T1] [--shift S | --fit-shift MAX]
+//   wave_analysis MODEL.nc (REFERENCE.nc | --text-gauge NAME[@X]=FILE ...)
+//                 [--text-scale F] [--window T0 T1] [--shift S | --fit-shift MAX]
 //                 [--period T] [--gauge NAME ...]
 //
-// Both files are CF timeSeries NetCDF (variable eta). Gauges are paired by
-// name, else by x within --x-tolerance. The shift moves the model later in
+// Gauge files are CF timeSeries NetCDF (variable eta); measured gauges may
+// instead be two-column text files (t [s], eta; --text-scale 0.01 for cm), one
+// per --text-gauge. Gauges are paired by name, else by x within --x-tolerance. The shift moves the model later in
 // time (reference(t) against model(t - shift)); --fit-shift finds one shift
 // for all pairs together, minimising the mean ARMAE (analysis.hpp).
 #include <algorithm>
@@ -23,7 +25,7 @@
 #include "hycoast/app.hpp"
 #include "hycoast/input_error.hpp"
 #include "hycoast/waves/analysis.hpp"
-#include "hycoast/waves/netcdf_series.hpp"
+#include "hycoast/waves/series_files.hpp"
 
 namespace {
 
@@ -70,8 +72,16 @@ int main(int argc, char** argv) {
   double shift = 0.0, fit_shift = -1.0, shift_resolution = 0.0, period = 0.0, x_tolerance = 1e-3;
   std::vector<std::string> selected;
   app.add_option("model", model_path, "model gauges (CF timeSeries NetCDF)")->required()->check(CLI::ExistingFile);
-  app.add_option("reference", reference_path, "reference gauges: measured data or a reference run (CF timeSeries NetCDF)")
-      ->required()->check(CLI::ExistingFile);
+  std::vector<std::string> text_gauges;
+  double text_scale = 1.0;
+  auto* reference_option = app.add_option("reference", reference_path,
+                                          "reference gauges: measured data or a reference run (CF timeSeries NetCDF)")
+                               ->check(CLI::ExistingFile);
+  app.add_option("--text-gauge", text_gauges,
+                 "NAME[@X]=FILE: a reference gauge as a two-column text file t [s], eta (repeatable; instead of REFERENCE)")
+      ->excludes(reference_option);
+  app.add_option("--text-scale", text_scale, "factor from the text gauges' eta to metres (0.01 for cm)")
+      ->check(CLI::PositiveNumber);
   app.add_option("--window", window_values, "T0 T1: compare over reference times in [T0, T1] s")->expected(2);
   auto* shift_option = app.add_option("--shift", shift, "move the model later by S seconds (default 0)");
   app.add_option("--fit-shift", fit_shift, "fit one common shift in [-MAX, MAX] s for all gauges (minimum mean ARMAE)")
@@ -95,7 +105,41 @@ int main(int argc, char** argv) {
       window = {window_values[0], window_values[1]};
     }
     const auto model = hycoast::waves::read_netcdf_series(model_path, variable);
-    const auto reference = hycoast::waves::read_netcdf_series(reference_path, variable);
+    std::vector<StationSeries> reference;
+    if (!text_gauges.empty()) {
+      for (const auto& spec : text_gauges) {
+        const auto equals = spec.find('=');
+        if (equals == std::string::npos || equals == 0) {
+          throw hycoast::InputError(hycoast::input_message("command line", "--text-gauge " + spec, "expected NAME[@X]=FILE"));
+        }
+        StationSeries gauge;
+        gauge.name = spec.substr(0, equals);
+        gauge.x = std::nan("");
+        if (const auto at = gauge.name.find('@'); at != std::string::npos) {
+          try {
+            gauge.x = std::stod(gauge.name.substr(at + 1));
+          } catch (const std::exception&) {
+            throw hycoast::InputError(hycoast::input_message("command line", "--text-gauge " + spec, "expected NAME@X=FILE with X a number in metres"));
+          }
+          gauge.name = gauge.name.substr(0, at);
+        }
+        std::size_t duplicates = 0;
+        gauge.series = hycoast::waves::read_text_series(spec.substr(equals + 1), variable, text_scale, &duplicates);
+        if (duplicates) {
+          std::cerr << "wave_analysis: note: " << spec.substr(equals + 1) << ": " << duplicates
+                    << " rows repeating earlier rows exactly were ignored\n";
+        }
+        if (gauge.series.time.size() < 2) {
+          throw hycoast::InputError(hycoast::input_message(spec.substr(equals + 1), "", "expected at least two samples"));
+        }
+        reference.push_back(std::move(gauge));
+      }
+      reference_path = "text gauges";
+    } else if (!reference_path.empty()) {
+      reference = hycoast::waves::read_netcdf_series(reference_path, variable);
+    } else {
+      throw hycoast::InputError(hycoast::input_message("command line", "reference", "expected a reference gauge file or --text-gauge"));
+    }
 
     std::vector<Pair> pairs;
     std::vector<std::string> unmatched;

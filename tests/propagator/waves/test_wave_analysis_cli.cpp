@@ -7,10 +7,13 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <regex>
 #include <string>
 #include <vector>
+
+#include "hycoast/timeseries_writer.hpp"
 
 namespace {
 
@@ -58,6 +61,21 @@ void write_gauges(const std::string& path, const std::vector<Gauge>& gauges, dou
   nc_close(nc);
 }
 
+// The same through the project's own gauge writer: eta(time, station), NC_STRING names.
+void write_gauges_with_writer(const std::string& path, const std::vector<Gauge>& gauges, double t0, double dt,
+                              int steps) {
+  std::vector<hycoast::TimeseriesStation> stations;
+  for (const auto& gauge : gauges) stations.push_back({gauge.name, gauge.x, 0.0});
+  hycoast::TimeseriesWriter writer(path, stations, {{"eta", "surface elevation", "sea_surface_height_above_mean_sea_level", "m"}},
+                                   {{"title", "test gauges"}});
+  for (int i = 0; i < steps; ++i) {
+    std::vector<double> values;
+    for (const auto& gauge : gauges) values.push_back(gauge.eta(t0 + i * dt));
+    writer.append(t0 + i * dt, values);
+  }
+  writer.close();
+}
+
 struct Result {
   int status;
   std::string output;
@@ -95,9 +113,9 @@ TEST(WaveAnalysisCli, MetricsPerGaugeWithFittedShift) {
   // Reference: 3 gauges. Model: the same waves 0.3 s late, 10% higher at G2, and a gauge paired by x only.
   write_gauges(dir + "waves_reference.nc", {{"G1", 5.0, wave(a, 0)}, {"G2", 7.0, wave(a, 1)}, {"G3", 9.0, wave(a, 2)}}, 0.0, 0.05, 800);
   auto late = [=](std::function<double(double)> f) { return [=](double t) { return f(t - lag); }; };
-  write_gauges(dir + "waves_model.nc",
-               {{"G1", 5.0, late(wave(a, 0))}, {"G2", 7.0, late(wave(1.1 * a, 1))}, {"other", 9.0, late(wave(a, 2))}},
-               0.0, 0.01, 4000);
+  write_gauges_with_writer(dir + "waves_model.nc",
+                           {{"G1", 5.0, late(wave(a, 0))}, {"G2", 7.0, late(wave(1.1 * a, 1))}, {"other", 9.0, late(wave(a, 2))}},
+                           0.0, 0.01, 4000);
   // Without a shift: the phase lag is the delay.
   auto r = run(dir + "waves_model.nc " + dir + "waves_reference.nc --window 5 35 --period 1.5");
   ASSERT_EQ(r.status, 0) << r.output;
@@ -129,4 +147,53 @@ TEST(WaveAnalysisCli, BadInputExitsWithStatus2) {
   EXPECT_EQ(r.status, 2) << r.output;
   EXPECT_EQ(run("--help").status, 0);
   EXPECT_EQ(run("--version").status, 0);
+}
+
+TEST(WaveAnalysisCli, TextGaugesInCentimetresPairedByX) {
+  // Measured gauges as digitised text (cm, irregular times), paired with model gauges by x.
+  const double period = 2.02;
+  auto wave = [=](double t) { return 0.01 * std::sin(2 * kPi * t / period); };
+  write_gauges_with_writer(dir + "waves_model_text.nc", {{"x10.5", 10.5, wave}, {"x12.5", 12.5, wave}}, 0.0, 0.01, 4000);
+  for (const char* name : {"WG4", "WG5"}) {
+    std::FILE* f = std::fopen((dir + "waves_" + name + ".txt").c_str(), "w");
+    std::fprintf(f, "time [s]  eta [cm]\n");
+    for (int i = 0; i < 68; ++i) {
+      const double t = 33.0 + 0.09 * i + 0.02 * std::sin(i);  // irregular sampling, shifted origin
+      std::fprintf(f, "%.6f %.6f\n", t, 100.0 * wave(t - 33.0 + 0.25));
+    }
+    std::fclose(f);
+  }
+  auto r = run(dir + "waves_model_text.nc --text-gauge WG4@10.5=" + dir + "waves_WG4.txt --text-gauge WG5@12.5=" + dir +
+               "waves_WG5.txt --text-scale 0.01 --fit-shift 1.0 --shift-resolution 0.02");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\"shift\": (-?[0-9.eE+-]+)")));
+  // data(t) = model(t - 33 + 0.25): shift 33 - 0.25 modulo the period, within +-1 s: 32.75 - 16 T = 0.43 s.
+  EXPECT_NEAR(std::stod(m[1]), 32.75 - 16 * period, 2e-3) << r.output;
+  EXPECT_LT(gauge_value(r.output, 0, "armae"), 0.01) << r.output;
+  EXPECT_LT(gauge_value(r.output, 1, "armae"), 0.01) << r.output;
+  r = run(dir + "waves_model_text.nc --text-gauge WG4=" + dir + "missing.txt");
+  EXPECT_EQ(r.status, 2) << r.output;
+  EXPECT_NE(r.output.find("missing.txt"), std::string::npos) << r.output;
+}
+
+TEST(PlotGaugesScript, WritesFigureAndRejectsBadFile) {
+  // plot_gauges.py overlays the files of the first test (Debian's python3).
+  const std::string script = std::string(HYCOAST_PYTHON) + " " + HYCOAST_SOURCE_DIR + "/scripts/plot_gauges.py ";
+  const std::string png = dir + "waves_gauges.png";
+  std::remove(png.c_str());
+  auto run_script = [](const std::string& command) {
+    const int status = std::system((command + " > /dev/null 2>&1").c_str());
+    return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  };
+  write_gauges_with_writer(dir + "waves_plot.nc", {{"G1", 1.0, [](double t) { return 0.01 * std::sin(t); }}}, 0.0, 0.05, 200);
+  ASSERT_EQ(run_script(script + dir + "waves_plot.nc " + dir + "waves_plot.nc --shift 0 --shift 0.5 --output " + png), 0);
+  std::FILE* f = std::fopen(png.c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  unsigned char magic[4] = {0, 0, 0, 0};
+  EXPECT_EQ(std::fread(magic, 1, 4, f), 4u);
+  std::fclose(f);
+  EXPECT_EQ(magic[1], 'P');
+  EXPECT_EQ(magic[2], 'N');
+  EXPECT_EQ(run_script(script + dir + "waves_WG4.txt.nope --output " + png), 2);
 }

@@ -227,14 +227,24 @@ double best_common_shift(const std::vector<TimeSeries>& model, const std::vector
   if (!(resolution > 0.0) || !(max_shift >= 0.0)) {
     throw std::invalid_argument("best_common_shift: expected resolution > 0 and max_shift >= 0");
   }
+  // A candidate shift must let every model cover all of its data inside the
+  // window (else a shift that leaves only a few data points would win).
+  std::vector<std::pair<double, double>> needed;
+  for (const auto& d : data) {
+    check_series(d, "best_common_shift: data");
+    const auto first = std::lower_bound(d.time.begin(), d.time.end(), window.begin);
+    const auto last = std::upper_bound(d.time.begin(), d.time.end(), window.end);
+    if (first == last) throw std::invalid_argument("best_common_shift: a data series has no sample inside the window");
+    needed.push_back({*first, *(last - 1)});
+  }
   auto objective = [&](double shift) {
     double sum = 0.0;
     for (std::size_t g = 0; g < model.size(); ++g) {
-      try {
-        sum += armae(model[g], data[g], window, shift);
-      } catch (const std::invalid_argument&) {
-        return std::numeric_limits<double>::infinity();  // a gauge without overlap: not a candidate
+      check_series(model[g], "best_common_shift: model");
+      if (model[g].time.front() + shift > needed[g].first || model[g].time.back() + shift < needed[g].second) {
+        return std::numeric_limits<double>::infinity();  // the model does not cover this gauge's data
       }
+      sum += armae(model[g], data[g], window, shift);
     }
     return sum / static_cast<double>(model.size());
   };
@@ -246,7 +256,7 @@ double best_common_shift(const std::vector<TimeSeries>& model, const std::vector
     if (value < best_value) best_value = value, best = shift;
   }
   if (!std::isfinite(best_value)) {
-    throw std::invalid_argument("best_common_shift: no shift in the range gives an overlap at every gauge");
+    throw std::invalid_argument("best_common_shift: no shift in the range lets every model record cover its data in the window");
   }
   const double lo = std::max(-max_shift, best - resolution), hi = std::min(max_shift, best + resolution);
   const double refined = golden_section_minimum(objective, lo, hi, 1e-4 * resolution);

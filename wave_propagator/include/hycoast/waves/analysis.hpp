@@ -66,8 +66,10 @@ double armae(const TimeSeries& model, const TimeSeries& data, Window window = {}
 // ARMAE over the gauges, data(t) against model_g(t - s), searched over
 // [-max_shift, max_shift]: a scan at step `resolution`, then a golden-section
 // refinement to 1e-4 * resolution around the best scan point. (ARMAE, not the
-// cross-correlation, so that the shift optimises the reported score.)
-// `model` and `data` are paired by index.
+// cross-correlation, so that the shift optimises the reported score.) Only
+// shifts for which every shifted model record covers all of its data inside the
+// window are candidates. `model` and `data` are paired by index. Throws
+// std::invalid_argument when no shift in the range is a candidate.
 double best_common_shift(const std::vector<TimeSeries>& model, const std::vector<TimeSeries>& data,
                          double max_shift, double resolution, Window window = {});
 
