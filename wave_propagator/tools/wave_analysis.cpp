@@ -5,6 +5,11 @@
 //   wave_analysis MODEL.nc (REFERENCE.nc | --text-gauge NAME[@X]=FILE ...)
 //                 [--text-scale F] [--window T0 T1] [--shift S | --fit-shift MAX]
 //                 [--period T] [--gauge NAME ...]
+//   wave_analysis MODEL.nc --reflection NAME1 NAME2 --depth D [--window T0 T1]
+//
+// The second form splits the waves at two gauges of one file into incident
+// and reflected parts (Goda & Suzuki 1976; incident waves travel towards +x)
+// and prints the reflection coefficient.
 //
 // Gauge files are CF timeSeries NetCDF (variable eta); measured gauges may
 // instead be two-column text files (t [s], eta; --text-scale 0.01 for cm), one
@@ -16,6 +21,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -95,6 +101,17 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   app.add_option("--variable", variable, "variable to compare (default eta)");
 
+  std::vector<std::string> reflection_gauges;
+  double depth = 0.0, gravity = 9.81, f_min = 0.0, f_max = std::numeric_limits<double>::infinity();
+  auto* reflection_option = app.add_option("--reflection", reflection_gauges,
+                                           "NAME1 NAME2: incident/reflected separation at these two gauges of MODEL")
+                                ->expected(2)->excludes(reference_option);
+  app.add_option("--depth", depth, "still-water depth at the two gauges, m (with --reflection)")
+      ->check(CLI::PositiveNumber)->needs(reflection_option);
+  app.add_option("--gravity", gravity, "gravity, m s-2 (with --reflection; default 9.81)")->check(CLI::PositiveNumber);
+  app.add_option("--f-min", f_min, "lowest frequency of the separation, Hz (with --reflection)")->check(CLI::NonNegativeNumber);
+  app.add_option("--f-max", f_max, "highest frequency of the separation, Hz (with --reflection)")->check(CLI::PositiveNumber);
+
   return hycoast::run_app(app, argc, argv, [&]() {
     const auto start = std::chrono::steady_clock::now();
     Window window;
@@ -105,6 +122,46 @@ int main(int argc, char** argv) {
       window = {window_values[0], window_values[1]};
     }
     const auto model = hycoast::waves::read_netcdf_series(model_path, variable);
+    if (!reflection_gauges.empty()) {
+      if (!(depth > 0.0)) {
+        throw hycoast::InputError(hycoast::input_message("command line", "--depth", "expected the still-water depth (m) with --reflection"));
+      }
+      const StationSeries* pair[2] = {nullptr, nullptr};
+      for (int i = 0; i < 2; ++i) {
+        for (const auto& m : model) {
+          if (m.name == reflection_gauges[i]) pair[i] = &m;
+        }
+        if (!pair[i]) {
+          throw hycoast::InputError(hycoast::input_message(model_path, "station_name", "expected a gauge named " + reflection_gauges[i]));
+        }
+        if (!std::isfinite(pair[i]->x)) {
+          throw hycoast::InputError(hycoast::input_message(model_path, "x", "expected the x of gauge " + reflection_gauges[i]));
+        }
+      }
+      if (pair[0]->x > pair[1]->x) std::swap(pair[0], pair[1]);
+      hycoast::waves::ReflectionAnalysis r;
+      try {
+        r = hycoast::waves::separate_incident_reflected(pair[0]->series, pair[0]->x, pair[1]->series, pair[1]->x,
+                                                         depth, gravity, window, f_min, f_max);
+      } catch (const std::invalid_argument& e) {
+        throw hycoast::InputError(hycoast::input_message(model_path, "--reflection", e.what()));
+      }
+      std::cout << "{\n  \"model\": " << json_string(model_path) << ",\n  \"mode\": \"reflection\",\n  \"gauges\": ["
+                << json_string(pair[0]->name) << ", " << json_string(pair[1]->name) << "],\n  \"x\": ["
+                << json_number(pair[0]->x) << ", " << json_number(pair[1]->x) << "],\n  \"depth\": " << json_number(depth)
+                << ",\n  \"window\": [" << json_number(window.begin) << ", " << json_number(window.end)
+                << "],\n  \"incident_amplitude\": " << json_number(r.incident_amplitude)
+                << ",\n  \"reflected_amplitude\": " << json_number(r.reflected_amplitude)
+                << ",\n  \"incident_hm0\": " << json_number(r.incident_hm0)
+                << ",\n  \"reflected_hm0\": " << json_number(r.reflected_hm0)
+                << ",\n  \"reflection_coefficient\": " << json_number(r.reflection_coefficient)
+                << ",\n  \"valid_band_hz\": [" << json_number(r.valid_f_min) << ", " << json_number(r.valid_f_max)
+                << "],\n  \"energy_fraction_used\": " << json_number(r.energy_fraction_used) << "\n}\n";
+      std::cerr << "wave_analysis: reflection at " << pair[0]->name << ", " << pair[1]->name << ": Kr "
+                << json_number(r.reflection_coefficient) << " ("
+                << json_number(100.0 * r.energy_fraction_used) << "% of the energy in the valid band)\n";
+      return 0;
+    }
     std::vector<StationSeries> reference;
     if (!text_gauges.empty()) {
       for (const auto& spec : text_gauges) {

@@ -197,3 +197,23 @@ TEST(PlotGaugesScript, WritesFigureAndRejectsBadFile) {
   EXPECT_EQ(magic[2], 'N');
   EXPECT_EQ(run_script(script + dir + "waves_WG4.txt.nope --output " + png), 2);
 }
+
+TEST(WaveAnalysisCli, ReflectionOfTwoGauges) {
+  // Incident 2 cm waves and 20% reflection, gauges 0.6 m apart in 0.5 m depth (T = 1.6 s, L = 3.1 m).
+  const double depth = 0.5, period = 1.6, omega = 2 * kPi / period, g = 9.81;
+  double k = omega * omega / g;
+  for (int i = 0; i < 100; ++i) k = omega * omega / (g * std::tanh(k * depth));
+  auto at = [=](double x) {
+    return [=](double t) { return 0.02 * std::cos(omega * t - k * x) + 0.004 * std::cos(omega * t + k * x + 1.0); };
+  };
+  write_gauges_with_writer(dir + "waves_reflection.nc", {{"B", 4.6, at(4.6)}, {"A", 4.0, at(4.0)}}, 0.0, 0.02, 3000);
+  auto r = run(dir + "waves_reflection.nc --reflection A B --depth 0.5 --window 5 55");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\"reflection_coefficient\": ([0-9.eE+-]+)")));
+  EXPECT_NEAR(std::stod(m[1]), 0.2, 0.002) << r.output;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\"incident_amplitude\": ([0-9.eE+-]+)")));
+  EXPECT_NEAR(std::stod(m[1]), 0.02, 2e-4) << r.output;
+  EXPECT_EQ(run(dir + "waves_reflection.nc --reflection A C --depth 0.5").status, 2);
+  EXPECT_EQ(run(dir + "waves_reflection.nc --reflection A B").status, 2);
+}
