@@ -196,6 +196,23 @@ TEST(PlotGaugesScript, WritesFigureAndRejectsBadFile) {
   EXPECT_EQ(magic[1], 'P');
   EXPECT_EQ(magic[2], 'N');
   EXPECT_EQ(run_script(script + dir + "waves_WG4.txt.nope --output " + png), 2);
+  // plot_wave_statistics.py on a table in the propagator's statistics format.
+  const std::string stats = std::string(HYCOAST_PYTHON) + " " + HYCOAST_SOURCE_DIR + "/scripts/plot_wave_statistics.py ";
+  const std::string table = dir + "waves_statistics.csv";
+  f = std::fopen(table.c_str(), "w");
+  std::fprintf(f, "# statistics\nx_m,bed_z_m,wave_count,mean_height_m,significant_height_m,rms_height_m,max_height_m,"
+                  "mean_period_s,significant_period_s,setup_m\n");
+  for (int i = 0; i <= 20; ++i) std::fprintf(f, "%d,-0.4,10,0.02,0.021,0.02,0.022,2.02,2.02,0.0001\n", i);
+  std::fclose(f);
+  std::remove(png.c_str());
+  EXPECT_EQ(run_script(stats + table + " --output " + png), 0);
+  f = std::fopen(png.c_str(), "rb");
+  EXPECT_NE(f, nullptr);
+  if (f) std::fclose(f);
+  f = std::fopen(table.c_str(), "w");
+  std::fprintf(f, "x_m,bed_z_m\n0,-0.4\n");
+  std::fclose(f);
+  EXPECT_EQ(run_script(stats + table + " --output " + png), 2);
 }
 
 TEST(WaveAnalysisCli, ReflectionOfTwoGauges) {
