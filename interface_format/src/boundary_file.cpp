@@ -324,6 +324,9 @@ struct BoundaryWriter::Impl {
       }
       netcdf::check(nc_def_var_chunking(file.id(), id, NC_CHUNKED, chunks.data()), file.path(),
                     std::string("chunking of ") + name);
+      // flush() writes whole chunks: with no chunk cache HDF5 writes them
+      // straight from the buffer instead of copying them through the cache.
+      netcdf::check(nc_set_var_chunk_cache(file.id(), id, 0, 0, 0.0f), file.path(), "chunk cache");
       return id;
     };
     {
@@ -597,18 +600,53 @@ class Reader {
   // names element i for messages.
   template <class Where>
   std::vector<double> values(int varid, std::size_t count, Where where) const {
-    std::vector<double> out(count);
     const std::string name = variable_name(varid);
-    if (count > 0) netcdf_read(nc_get_var_double(ncid_, varid, out.data()), "variable " + name);
     std::vector<double> fills{kNetcdfDefaultFill};
     for (const char* attr : {"_FillValue", "missing_value"}) {
       if (has_attribute(varid, attr)) fills.push_back(number(varid, attr));
     }
-    for (std::size_t i = 0; i < count; ++i) {
-      if (std::isnan(out[i])) fail(name + where(i), "NaN in the data: expected a finite value");
-      for (double f : fills) {
-        if (out[i] == f) fail(name + where(i), "fill value " + number_text(f) + " in the data (never written)");
+    // Read in blocks of whole chunks along the first dimension into a scratch
+    // buffer that stays in cache: HDF5 reads whole chunks straight into it
+    // when the chunk cache is smaller than a chunk, the checks run on cached
+    // data, and `out` is written once (no zero-fill pass over it).
+    nc_set_var_chunk_cache(ncid_, varid, 0, 0, 0.0f);
+    int ndims = 0;
+    netcdf_read(nc_inq_varndims(ncid_, varid, &ndims), "variable " + name);
+    std::vector<std::size_t> shape(ndims), chunk(std::max(ndims, 1), 0);
+    int dimids[NC_MAX_VAR_DIMS];
+    netcdf_read(nc_inq_vardimid(ncid_, varid, dimids), "variable " + name);
+    for (int d = 0; d < ndims; ++d) netcdf_read(nc_inq_dimlen(ncid_, dimids[d], &shape[d]), "variable " + name);
+    int storage = NC_CONTIGUOUS;
+    netcdf_read(nc_inq_var_chunking(ncid_, varid, &storage, chunk.data()), "variable " + name);
+    const std::size_t per_row = count == 0 || ndims == 0 || shape[0] == 0 ? std::max<std::size_t>(count, 1)
+                                                                          : count / shape[0];
+    std::size_t rows_per_block = ndims == 0 ? 1 : std::max<std::size_t>(shape[0], 1);
+    if (ndims > 0 && storage == NC_CHUNKED && chunk[0] > 0) {
+      const std::size_t target_rows = std::max<std::size_t>(1, (std::size_t{4} << 20) / (per_row * sizeof(double)));
+      rows_per_block = std::max<std::size_t>(1, target_rows / chunk[0]) * chunk[0];
+    }
+    std::vector<double> out;
+    out.reserve(count);
+    std::vector<double> block(std::min(count, rows_per_block * per_row));
+    std::vector<std::size_t> start(ndims, 0), extent(shape);
+    for (std::size_t row = 0; out.size() < count; row += rows_per_block) {
+      std::size_t n = count;
+      if (ndims > 0) {
+        start[0] = row;
+        extent[0] = std::min(rows_per_block, shape[0] - row);
+        n = extent[0] * per_row;
+        netcdf_read(nc_get_vara_double(ncid_, varid, start.data(), extent.data(), block.data()), "variable " + name);
+      } else {
+        netcdf_read(nc_get_var_double(ncid_, varid, block.data()), "variable " + name);
       }
+      for (std::size_t i = 0; i < n; ++i) {
+        const double v = block[i];
+        if (std::isnan(v)) fail(name + where(out.size() + i), "NaN in the data: expected a finite value");
+        for (double f : fills) {
+          if (v == f) fail(name + where(out.size() + i), "fill value " + number_text(f) + " in the data (never written)");
+        }
+      }
+      out.insert(out.end(), block.begin(), block.begin() + static_cast<std::ptrdiff_t>(n));
     }
     return out;
   }
