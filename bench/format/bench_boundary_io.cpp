@@ -169,16 +169,15 @@ int main(int argc, char** argv) {
       return std::string(line);
     };
     std::snprintf(table, sizeof table, "%s",
-                  ("| operation | wall s | CPU s | MB/s (wall) | speed vs raw |\n"
+                  ("| operation | wall s | CPU s | MB/s (wall) | speed vs raw (wall) |\n"
                    "|---|---:|---:|---:|---:|\n" +
                    row("raw write (4 MiB blocks + fsync)", t_raw_write, t_raw_write) +
                    row("BoundaryWriter (append + close: validated, fsync)", t_write, t_raw_write) +
                    row("raw read, one 4 MiB block reused (page cache dropped)", t_raw_read, t_raw_read) +
                    row("raw read into a new buffer of the file's size (page cache dropped)", t_raw_read_memory,
                        t_raw_read) +
-                   row("read_file (page cache dropped, full validation)", t_read, t_raw_read) +
-                   "\nread_file vs raw read into memory: " + std::to_string(t_raw_read_memory.wall / t_read.wall) +
-                   " (wall), " + std::to_string(t_raw_read_memory.cpu / std::max(t_read.cpu, 1e-9)) + " (CPU)\n")
+                   row("read_file (page cache dropped, full validation; vs raw read into memory)", t_read,
+                       t_raw_read_memory))
                       .c_str());
     char head[512];
     std::snprintf(head, sizeof head,
