@@ -287,3 +287,19 @@ TEST_F(Malformed, MissingFile) {
   std::remove(path().c_str());
   expect_rejected({"cannot open the boundary file", "No such file"});
 }
+
+TEST(BoundaryInfoTool, CommandLine) {
+  const std::string out = "boundary_info_cli." + std::to_string(::getpid()) + ".txt";
+  auto status_of = [&](const std::string& args) {
+    const int s = std::system(("'" + kTool + "' " + args + " > '" + out + "' 2>&1").c_str());
+    return WIFEXITED(s) ? WEXITSTATUS(s) : -1;
+  };
+  EXPECT_EQ(status_of("--version"), kExitSuccess);
+  EXPECT_EQ(slurp(out).rfind("boundary_info 0.", 0), 0u) << slurp(out);
+  EXPECT_EQ(status_of("--help"), kExitSuccess);
+  EXPECT_NE(slurp(out).find("FILE"), std::string::npos);
+  EXPECT_EQ(status_of(""), kExitBadInput);  // FILE is required
+  EXPECT_NE(slurp(out).find("FILE"), std::string::npos) << slurp(out);
+  EXPECT_EQ(status_of("--no-such-flag x.nc"), kExitBadInput);
+  std::remove(out.c_str());
+}

@@ -309,3 +309,21 @@ TEST(BoundaryHelpers, CumulativeIntegralIsTheExactIntegralOfTheInterpolant) {
   EXPECT_LT(coarse, 1e-3);
   EXPECT_NEAR(coarse / fine, 4.0, 0.3) << "trapezoid rule must converge at second order";
 }
+
+TEST(BoundaryWriter, FillsProvenanceDefaults) {
+  test::WaveFixture wave;
+  wave.records = 2;
+  BoundaryData data = wave.make();
+  data.header.provenance = Provenance{};
+  data.header.provenance.output_interval = wave.dt;
+  test::TempPath file("defaults");
+  write_file(file.path, data);
+  const Provenance p = read_file(file.path).header.provenance;
+  EXPECT_EQ(p.case_text, "");
+  EXPECT_EQ(p.case_sha256, "e3b0c44298fc1c149afbf4c8996fb92427ae41e4649b934ca495991b7852b855");
+  EXPECT_EQ(p.title, "hycoast boundary file");
+  EXPECT_FALSE(p.summary.empty());
+  EXPECT_EQ(p.source.rfind("hycoast_format ", 0), 0u) << p.source;
+  EXPECT_EQ(p.date_created.size(), 20u) << p.date_created;  // 2026-12-12T06:30:00Z
+  EXPECT_NE(p.history.find(p.date_created), std::string::npos) << p.history;
+}
