@@ -524,6 +524,13 @@ class Reader {
     if (nc_inq_att(ncid_, varid, name.c_str(), &type, &length) != NC_NOERR) {
       fail(attribute_field(varid, name), "missing: expected a text attribute");
     }
+    if (type == NC_STRING && length == 1) {  // how netCDF4-python/xarray store non-ASCII text
+      char* text = nullptr;
+      netcdf_read(nc_get_att_string(ncid_, varid, name.c_str(), &text), attribute_field(varid, name));
+      const std::string value = text ? text : "";
+      nc_free_string(1, &text);
+      return value;
+    }
     if (type != NC_CHAR) fail(attribute_field(varid, name), "expected a text attribute");
     std::string value(length, '\0');
     if (length > 0) netcdf_read(nc_get_att_text(ncid_, varid, name.c_str(), value.data()), attribute_field(varid, name));
@@ -569,7 +576,8 @@ class Reader {
   }
   // The variable `name`, with exactly `dims` and (if not empty) `units`.
   int variable(const std::string& name, const std::vector<std::string>& dims, const std::string& units,
-               nc_type required_type = NC_NAT) const {
+               nc_type required_type = NC_NAT, const std::vector<std::string>& also_accepted = {},
+               bool units_optional = false) const {
     int varid = -1;
     if (nc_inq_varid(ncid_, name.c_str(), &varid) != NC_NOERR) fail("variable " + name, "missing");
     nc_type type;
@@ -588,10 +596,12 @@ class Reader {
       got.push_back(dim_name);
     }
     if (got != dims) fail(name, "expected dimensions " + list(dims) + ", got " + list(got));
-    if (!units.empty()) {
+    if (!units.empty() && !(units_optional && !has_attribute(varid, "units"))) {
       if (!has_attribute(varid, "units")) fail(name + ": attribute units", "missing: expected \"" + units + "\"");
       const std::string u = text(varid, "units");
-      if (u != units) fail(name + ": attribute units", "expected \"" + units + "\", got \"" + u + "\"");
+      if (u != units && std::find(also_accepted.begin(), also_accepted.end(), u) == also_accepted.end()) {
+        fail(name + ": attribute units", "expected \"" + units + "\", got \"" + u + "\"");
+      }
     }
     return varid;
   }
@@ -755,13 +765,17 @@ BoundaryData read_file(const std::string& path) {
   if (S < 1) r.fail("dimension station", "expected at least 1 station, got 0");
   if (T < 2) r.fail("dimension time", "expected at least 2 records, got " + std::to_string(T));
 
-  const int var_time = r.variable("time", {"time"}, kTimeUnits);
+  // The same epoch as other tools spell it (xarray's to_netcdf writes the first).
+  const int var_time = r.variable("time", {"time"}, kTimeUnits, NC_NAT,
+                                  {"seconds since 2000-01-01", "seconds since 2000-01-01T00:00:00",
+                                   "seconds since 2000-01-01 00:00:00Z", "seconds since 2000-01-01T00:00:00Z"});
   const int var_name = r.variable("station_name", {"station"}, "", NC_STRING);
   const int var_x = r.variable("x", {"station"}, kLength);
   const int var_y = r.variable("y", {"station"}, kLength);
   const int var_depth = r.variable("depth", {"station"}, kLength);
   const int var_sigma = r.variable("sigma", {"layer"}, kDimensionless);
-  const int var_bounds = r.variable("sigma_bounds", {"layer", "nv"}, kDimensionless);
+  // CF lets bounds inherit the units of their coordinate (xarray drops them).
+  const int var_bounds = r.variable("sigma_bounds", {"layer", "nv"}, kDimensionless, NC_NAT, {}, true);
   const int var_sigma_if = r.variable("sigma_interface", {"interface"}, kDimensionless);
   const int var_bed_x = r.variable("bed_x", {"bed_point"}, kLength);
   const int var_bed_z = r.variable("bed_z", {"bed_point"}, kLength);

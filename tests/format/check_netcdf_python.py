@@ -5,7 +5,11 @@ since the nominal epoch 2000-01-01, SCHEMA.md), sigma is an
 ocean_sigma_coordinate whose formula_terms give back z_interface, station
 names are the timeseries_id. Exit 0 when every check passes.
 
-Usage: check_netcdf_python.py BOUNDARY_FILE GAUGE_FILE DT
+With RESAVED, the boundary file is also written back with xarray's
+to_netcdf (as a user archiving an edited copy would); the C++ test then reads
+that copy with read_file.
+
+Usage: check_netcdf_python.py BOUNDARY_FILE GAUGE_FILE DT [RESAVED]
 """
 import sys
 
@@ -74,6 +78,9 @@ def main():
         fail("gauge file featureType is not timeSeries")
     if gauges["station_name"].attrs.get("cf_role") != "timeseries_id":
         fail("gauge station_name has no cf_role timeseries_id")
+    if len(sys.argv) > 4:
+        ds.load()
+        ds.to_netcdf(sys.argv[4])
     print(f"check_netcdf_python: ok ({ds.sizes['time']} records, {ds.sizes['station']} stations, "
           f"{ds.sizes['layer']} layers; max |z(formula_terms) - z_interface| = {error:.1e} m)")
 
