@@ -97,6 +97,10 @@ int main(int argc, char** argv) {
   app.add_option("--period", period, "wave period for the phase lag, s (default: zero-crossing mean period of the reference)")
       ->check(CLI::PositiveNumber);
   app.add_option("--gauge", selected, "compare only these gauges (names; repeatable)");
+  double noise_band = -1.0;
+  app.add_option("--noise-band", noise_band,
+                 "hysteresis of the zero-crossing analysis, m (default: 2% of the reference's range per gauge; 0: classical)")
+      ->check(CLI::NonNegativeNumber);
   app.add_option("--x-tolerance", x_tolerance, "pair unnamed gauges whose x differ by at most this, m")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--variable", variable, "variable to compare (default eta)");
@@ -265,8 +269,21 @@ int main(int argc, char** argv) {
       // Statistics over the common span, both on the reference's clock.
       Window common{std::max(window.begin, std::max(ref.time.front(), model_on_reference_clock.time.front())),
                     std::min(window.end, std::min(ref.time.back(), model_on_reference_clock.time.back()))};
-      const auto sm = hycoast::waves::zero_crossing_statistics(model_on_reference_clock, common);
-      const auto sr = hycoast::waves::zero_crossing_statistics(ref, common);
+      // Noise band: by default 2% of the reference's range in the window, so
+      // that particle noise near the mean level (SPH gauges) adds no waves.
+      double band = noise_band;
+      if (band < 0.0) {
+        double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+        for (std::size_t j = 0; j < ref.time.size(); ++j) {
+          if (ref.time[j] >= common.begin && ref.time[j] <= common.end) {
+            lo = std::min(lo, ref.value[j]);
+            hi = std::max(hi, ref.value[j]);
+          }
+        }
+        band = hi > lo ? 0.02 * (hi - lo) : 0.0;
+      }
+      const auto sm = hycoast::waves::zero_crossing_statistics(model_on_reference_clock, common, band);
+      const auto sr = hycoast::waves::zero_crossing_statistics(ref, common, band);
       const double gauge_period = period > 0.0 ? period : sr.mean_period;
       double lag = std::nan("");
       if (gauge_period > 0.0) {
@@ -286,7 +303,7 @@ int main(int argc, char** argv) {
            << ", \"model_waves\": " << sm.wave_count << ", \"reference_waves\": " << sr.wave_count
            << ", \"period\": " << json_number(gauge_period) << ", \"phase_lag\": " << json_number(lag)
            << ", \"phase_lag_periods\": " << json_number(gauge_period > 0 ? lag / gauge_period : NAN)
-           << ", \"model_setup\": " << json_number(sm.mean_level)
+           << ", \"noise_band\": " << json_number(band) << ", \"model_setup\": " << json_number(sm.mean_level)
            << ", \"reference_setup\": " << json_number(sr.mean_level) << "}";
     }
     const double mean_armae = armae_sum / static_cast<double>(pairs.size());

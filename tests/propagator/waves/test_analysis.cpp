@@ -61,6 +61,22 @@ TEST(ZeroCrossing, WindowAndUniformOverloadAgree) {
   EXPECT_EQ(zero_crossing_statistics(sampled([](double) { return 0.0; }, 0, 10, 0.1)).wave_count, 0);
 }
 
+TEST(ZeroCrossing, NoiseBandIgnoresNoiseNearTheMean) {
+  // 1 mm of sample-to-sample noise on 4 cm waves sampled at 100 Hz (as on SPH
+  // gauges) makes spurious crossings; a 2 mm hysteresis band removes them.
+  std::mt19937 engine(11);
+  std::uniform_real_distribution<double> noise(-0.001, 0.001);
+  const double period = 1.5, a = 0.02;
+  auto s = sampled([&](double t) { return a * std::sin(2 * kPi * t / period) + noise(engine); }, 0.0, 30.0, 0.01);
+  const auto classical = zero_crossing_statistics(s);
+  const auto banded = zero_crossing_statistics(s, {}, 0.002);
+  EXPECT_GT(classical.wave_count, 19);  // noise adds waves
+  EXPECT_EQ(banded.wave_count, 19);
+  EXPECT_NEAR(banded.mean_period, period, 0.01);
+  EXPECT_NEAR(banded.mean_height / (2 * a), 1.0, 0.05);  // noise on crest and trough: about +-1 mm each
+  EXPECT_LT(classical.mean_height, 0.9 * banded.mean_height);
+}
+
 TEST(SpectralHm0, SineAndBand) {
   const double a = 0.03;
   auto s = sampled([&](double t) { return 0.1 + a * std::cos(2 * kPi * 0.5 * t) + 0.5 * a * std::cos(2 * kPi * 1.5 * t); },

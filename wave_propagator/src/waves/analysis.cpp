@@ -42,7 +42,7 @@ double refined_extreme(const double* y, std::size_t m, std::size_t first, std::s
 
 template <typename TimeAt>
 ZeroCrossingStatistics zero_crossing_impl(const double* y, std::size_t count, const TimeAt& time_at,
-                                          Window window) {
+                                          Window window, double noise_band) {
   ZeroCrossingStatistics stats;
   std::size_t first = 0;
   while (first < count && time_at(first) < window.begin) ++first;
@@ -57,14 +57,32 @@ ZeroCrossingStatistics zero_crossing_impl(const double* y, std::size_t count, co
   const double mean = area / (time_at(last) - time_at(first));
   stats.mean_level = mean;
 
-  // Down-crossings of the mean level: y[i] >= mean > y[i+1].
+  // Down-crossings of the mean level: y[i] >= mean > y[i+1]. With a noise band
+  // eps > 0 a crossing counts only when the record rose above mean + eps since
+  // the last counted one and falls below mean - eps before rising above
+  // mean + eps again (hysteresis): noise near the mean makes no extra waves.
   std::vector<double> crossing_time;
   std::vector<std::size_t> crossing_index;  // index i+1 (first sample below)
-  for (std::size_t i = first; i < last; ++i) {
-    const double a = y[i] - mean, b = y[i + 1] - mean;
-    if (a >= 0.0 && b < 0.0) {
-      crossing_time.push_back(time_at(i) + a / (a - b) * (time_at(i + 1) - time_at(i)));
-      crossing_index.push_back(i + 1);
+  bool armed = false, pending = false;
+  double pending_time = 0.0;
+  std::size_t pending_index = 0;
+  for (std::size_t i = first; i <= last; ++i) {
+    const double e = y[i] - mean;
+    if (i > first) {
+      const double a = y[i - 1] - mean;
+      if (armed && a >= 0.0 && e < 0.0) {
+        pending = true;
+        pending_time = time_at(i - 1) + a / (a - e) * (time_at(i) - time_at(i - 1));
+        pending_index = i;
+      }
+    }
+    if (e > noise_band) {
+      armed = true;
+      pending = false;
+    } else if (pending && e < -noise_band) {
+      crossing_time.push_back(pending_time);
+      crossing_index.push_back(pending_index);
+      armed = pending = false;
     }
   }
   if (crossing_time.size() < 2) return stats;
@@ -169,16 +187,16 @@ double interpolate(const TimeSeries& series, double t) {
   return (1.0 - w) * series.value[i] + w * series.value[i + 1];
 }
 
-ZeroCrossingStatistics zero_crossing_statistics(const TimeSeries& eta, Window window) {
+ZeroCrossingStatistics zero_crossing_statistics(const TimeSeries& eta, Window window, double noise_band) {
   check_series(eta, "zero_crossing_statistics");
   return zero_crossing_impl(eta.value.data(), eta.value.size(),
-                            [&](std::size_t i) { return eta.time[i]; }, window);
+                            [&](std::size_t i) { return eta.time[i]; }, window, noise_band);
 }
 
 ZeroCrossingStatistics zero_crossing_statistics(const double* values, std::size_t count, double t0,
-                                                double dt, Window window) {
+                                                double dt, Window window, double noise_band) {
   return zero_crossing_impl(values, count, [=](std::size_t i) { return t0 + static_cast<double>(i) * dt; },
-                            window);
+                            window, noise_band);
 }
 
 double spectral_hm0(const TimeSeries& eta, Window window, double f_min, double f_max) {

@@ -181,9 +181,6 @@ class SolitaryWave : public IncidentSignal {
   double characteristic_period() const override { return duration_; }
   std::string describe() const override { return description_; }
 
-  double celerity() const { return celerity_; }
-  double rate() const { return rate_; }
-
  private:
   double height_, depth_, crest_time_;
   double celerity_ = 0.0, rate_ = 0.0, duration_ = 0.0, ramp_duration_ = 0.0;

@@ -30,7 +30,11 @@ double interpolate(const TimeSeries& series, double t);
 // record inside `window` is measured about its mean level (the setup); a wave
 // runs from one down-crossing of that level to the next (crossing times by
 // linear interpolation); its height is crest - trough, the extremes refined by a
-// parabola through the three samples around each.
+// parabola through the three samples around each. `noise_band` (m, default 0:
+// the classical definition) adds hysteresis for noisy records such as SPH
+// gauges: a down-crossing counts only once the record has risen above
+// mean + noise_band since the previous one and then falls below
+// mean - noise_band, so noise around the mean level makes no spurious waves.
 struct ZeroCrossingStatistics {
   int wave_count = 0;              // complete waves in the window
   double mean_height = 0.0;        // H_mean, m
@@ -42,12 +46,13 @@ struct ZeroCrossingStatistics {
   double mean_level = 0.0;         // setup: mean of eta over the window, m
 };
 // With fewer than one complete wave the heights and periods are 0 (wave_count 0).
-ZeroCrossingStatistics zero_crossing_statistics(const TimeSeries& eta, Window window = {});
+ZeroCrossingStatistics zero_crossing_statistics(const TimeSeries& eta, Window window = {},
+                                                double noise_band = 0.0);
 
 // The same, for a series sampled at a uniform interval (a row of the propagator's
 // statistics table): values[i] at time t0 + i dt.
 ZeroCrossingStatistics zero_crossing_statistics(const double* values, std::size_t count, double t0,
-                                                double dt, Window window = {});
+                                                double dt, Window window = {}, double noise_band = 0.0);
 
 // Spectral significant wave height Hm0 = 4 sqrt(m0), m0 the variance of the
 // (mean-removed) record in the window, restricted to [f_min, f_max] (Hz) by FFT

@@ -14,8 +14,11 @@
 //                       [f_min = 0.5/tp], [f_max = 3/tp], [components = 400], [seed = 1]
 //   "pierson_moskowitz" the same with gamma = 1 (Pierson & Moskowitz 1964 shape)
 //   "file"              a measured record, CSV (t [s], eta [m]) or NetCDF
-//                       (variables `time`, `eta`): path; linear transfer per
-//                       Fourier component for the velocity
+//                       (variables `time`, `eta`): path (relative to the case
+//                       file); linear transfer per Fourier component for the
+//                       velocity. The file's times are simulation times; the
+//                       record's mean is removed; the signal is 0 outside the
+//                       record and the ramp starts at its first sample.
 //   "solitary"          KdV/Boussinesq solitary wave: height, [t0 | x0]
 // and for all: [ramp_periods] (half-cosine ramp over that many
 // characteristic periods; default 2 for periodic signals, 0 for solitary).
