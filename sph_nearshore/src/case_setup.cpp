@@ -11,6 +11,7 @@
 #include "hycoast/boundary_file.hpp"
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/equation_of_state.hpp"
+#include "hycoast/sph/moving_boundary.hpp"
 #include "hycoast/sph/piston.hpp"
 
 namespace hycoast::sph {
@@ -49,6 +50,25 @@ double distance_to_polygon(const std::vector<std::array<double, 2>>& poly, doubl
     best = std::min(best, std::sqrt(dx * dx + dz * dz));
   }
   return best;
+}
+
+// Nearest point to (x, z) on segments s = (x0, z0, x1, z1).
+std::array<double, 2> nearest_on_segments(const std::vector<std::array<double, 4>>& segments, double x,
+                                          double z) {
+  double best = std::numeric_limits<double>::infinity();
+  std::array<double, 2> nearest{x, z};
+  for (const auto& s : segments) {
+    const double ex = s[2] - s[0], ez = s[3] - s[1];
+    const double len2 = ex * ex + ez * ez;
+    const double t = len2 > 0 ? std::clamp(((x - s[0]) * ex + (z - s[1]) * ez) / len2, 0.0, 1.0) : 0.0;
+    const double px = s[0] + t * ex, pz = s[1] + t * ez;
+    const double d2 = (px - x) * (px - x) + (pz - z) * (pz - z);
+    if (d2 < best - 1e-15) {
+      best = d2;
+      nearest = {px, pz};
+    }
+  }
+  return nearest;
 }
 
 // Points hashed in square cells, for "is any point within r" queries.
@@ -111,6 +131,7 @@ void SceneBuilder::add_wall(double x_face, double z_top, int side) {
     const double x = x_face + side * (k + 0.5) * dp_;
     const double base = bed_.at(x);
     wall_columns_.push_back(x);
+    if (k == 0) surfaces_.push_back({x_face, bed_.at(x_face), x_face, z_top});
     for (int j = -layers_; base + (j + 0.5) * dp_ < z_top + kTiny; ++j)
       fixed_.push_back({x, base + (j + 0.5) * dp_});
   }
@@ -118,6 +139,8 @@ void SceneBuilder::add_wall(double x_face, double z_top, int side) {
 
 void SceneBuilder::add_structure(const std::vector<std::array<double, 2>>& polygon) {
   structures_.push_back(polygon);
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
+    surfaces_.push_back({polygon[j][0], polygon[j][1], polygon[i][0], polygon[i][1]});
   double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
   for (const auto& v : polygon) {
     x0 = std::min(x0, v[0]);
@@ -165,6 +188,16 @@ Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
       if (under_wall) continue;
       for (int k = 0; k < layers_; ++k) fixed_.push_back({x, bed_.at(x) - (k + 0.5) * dp_});
     }
+  }
+
+  // The bed surface over its extent, vertex by vertex.
+  if (bed_from_ <= bed_to_) {
+    std::vector<double> xs{bed_from_};
+    for (double x : bed_.x)
+      if (x > bed_from_ && x < bed_to_) xs.push_back(x);
+    xs.push_back(bed_to_);
+    for (std::size_t i = 1; i < xs.size(); ++i)
+      surfaces_.push_back({xs[i - 1], bed_.at(xs[i - 1]), xs[i], bed_.at(xs[i])});
   }
 
   std::vector<std::array<double, 2>> boundary = fixed_;
@@ -229,6 +262,35 @@ Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
     p.density[i] = surface > p.z[i] ? eos.density_at_pressure(rho0 * g * (surface - p.z[i])) : rho0;
   }
   for (std::size_t i = 0; i < n; ++i) p.pressure[i] = eos.pressure(p.density[i]);
+
+  // mDBC ghost nodes: fixed particles mirror across the nearest fixed surface;
+  // a body's particles across its own fluid-facing face (a vertical paddle:
+  // half a spacing ahead of its foremost column), which moves with it.
+  scene.ghost_dx.resize(nb);
+  scene.ghost_dz.resize(nb);
+  for (std::size_t i = 0; i < fixed_.size(); ++i) {
+    const auto q = nearest_on_segments(surfaces_, p.x[i], p.z[i]);
+    scene.ghost_dx[i] = 2.0 * (q[0] - p.x[i]);
+    scene.ghost_dz[i] = 2.0 * (q[1] - p.z[i]);
+  }
+  {
+    std::size_t i = fixed_.size();
+    for (const auto& b : bodies_) {
+      double face = -1e300, z0 = 1e300, z1 = -1e300;
+      for (const auto& r : b.rest) {
+        face = std::max(face, r[0] + 0.5 * dp_);
+        z0 = std::min(z0, r[1] - 0.5 * dp_);
+        z1 = std::max(z1, r[1] + 0.5 * dp_);
+      }
+      const std::vector<std::array<double, 4>> own{{face, z0, face, z1}};
+      for (const auto& r : b.rest) {
+        const auto q = nearest_on_segments(own, r[0], r[1]);
+        scene.ghost_dx[i] = 2.0 * (q[0] - r[0]);
+        scene.ghost_dz[i] = 2.0 * (q[1] - r[1]);
+        ++i;
+      }
+    }
+  }
 
   Body fixed;
   fixed.name = "fixed";
@@ -356,6 +418,8 @@ PhysicsOptions read_physics(const CaseTable& t) {
                          : diffusion == "molteni" ? DensityDiffusionType::kMolteniColagrossi
                                                   : DensityDiffusionType::kFourtakas;
   ph.delta = t.number("delta", ph.delta, Range::closed(0.0, 1.0));
+  ph.boundary = t.choice("boundary", "dbc", {"dbc", "mdbc"}) == "dbc" ? BoundaryType::kDynamic
+                                                                      : BoundaryType::kModifiedDynamic;
   ph.boundary_layers = static_cast<int>(t.integer("boundary_layers", ph.boundary_layers, 1, 8));
   ph.reorder_interval = static_cast<int>(t.integer("reorder_interval", ph.reorder_interval, 1, 100000));
   return ph;
@@ -376,6 +440,20 @@ void create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/, S
     builder.require_bed(x - 0.5 * stroke - (builder.boundary_layers() + 2) * builder.particle_spacing(),
                         x + 0.5 * stroke);
   }
+  // The coupling's moving boundary, driven by a boundary file (moving_boundary.hpp);
+  // checked against this domain before any particle moves.
+  if (const auto t = root.optional_table("moving_boundary")) {
+    const double dp = builder.particle_spacing();
+    auto mb = MovingBoundary::from_case(*t, dp, builder.boundary_layers(),
+                                        [&](double x) { return builder.bed().at(x); });
+    const CaseTable domain = root.table("domain");
+    mb->check_against_domain(builder.bed().at(mb->station_x()), domain.required_number("x_min"),
+                             domain.required_number("x_max"), root.table("simulation").required_number("duration"));
+    builder.require_bed(mb->station_x() - mb->max_excursion() - (builder.boundary_layers() + 2) * dp,
+                        mb->station_x());
+    const auto rest = mb->rest_positions();
+    builder.add_body("moving_boundary", rest, std::move(mb));
+  }
 }
 
 CaseSetup load_case(const std::string& path) {
@@ -393,6 +471,8 @@ CaseSetup load_case(const CaseFile& file) {
   const CaseTable sim = root.table("simulation");
   const double dp = sim.required_number("dp", Range::positive());
   setup.duration = sim.required_number("duration", Range::positive());
+  setup.backend = sim.choice("backend", "cpu", {"cpu", "cuda"}) == "cuda" ? ComputeBackend::kCuda
+                                                                        : ComputeBackend::kCpu;
 
   const auto physics_table = root.optional_table("physics");
   PhysicsOptions physics = physics_table ? read_physics(*physics_table) : PhysicsOptions{};

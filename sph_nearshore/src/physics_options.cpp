@@ -18,7 +18,7 @@ std::string PhysicsOptions::describe() const {
     case DensityDiffusionType::kMolteniColagrossi: s << "delta-SPH Molteni-Colagrossi " << delta; break;
     case DensityDiffusionType::kFourtakas: s << "delta-SPH Fourtakas " << delta; break;
   }
-  s << ", DBC " << boundary_layers << " layers, coefsound " << coefsound << ", CFL " << cfl;
+  s << (boundary == BoundaryType::kDynamic ? ", DBC " : ", mDBC ") << boundary_layers << " layers, coefsound " << coefsound << ", CFL " << cfl;
   return s.str();
 }
 

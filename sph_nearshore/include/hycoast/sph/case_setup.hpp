@@ -74,6 +74,9 @@ class SceneBuilder {
   double lattice_x0_ = 0;  // fluid and bed columns at lattice_x0_ + (i + 1/2) dp
   double bed_from_ = 1e300, bed_to_ = -1e300;
   std::vector<double> wall_columns_;
+  // Fluid-facing surfaces of the fixed boundary (x0, z0, x1, z1), for the mDBC
+  // ghost nodes: the mirror of a particle across its nearest surface point.
+  std::vector<std::array<double, 4>> surfaces_;
   std::vector<std::array<double, 2>> fixed_;
   struct PendingBody {
     std::string name;
@@ -94,6 +97,7 @@ struct CaseSetup {
   double snapshot_interval = 0;  // s (0: no snapshots)
   double gauge_interval = 0;     // s
   std::vector<GaugeSpec> gauges;
+  ComputeBackend backend = ComputeBackend::kCpu;  // [simulation] backend = "cpu" | "cuda"
 };
 
 // Reads and checks the case file; every problem is an InputError naming the

@@ -30,6 +30,15 @@ struct TaitEquationOfState {
     const real ratio = density / reference_density;
     return sound_speed * ratio * ratio * ratio;
   }
+  // Specific internal (elastic) energy e(rho) = int_rho0^rho p / rho'^2 drho'
+  // = B [ (rho^(gamma-1) / rho0^gamma - 1 / rho0) / (gamma - 1) + 1/rho - 1/rho0 ], J kg-1.
+  HOST_DEVICE real elastic_energy(real density) const {
+    const real ratio = density / reference_density;
+    const real r2 = ratio * ratio;
+    const real r6 = r2 * r2 * r2;
+    return stiffness * ((r6 - real(1)) / (real(6) * reference_density) + real(1) / density -
+                        real(1) / reference_density);
+  }
   // Inverse of pressure(): the density of hydrostatic initial conditions.
   real density_at_pressure(real p) const {
     return reference_density * std::pow(real(1) + p / stiffness, real(1) / real(7));

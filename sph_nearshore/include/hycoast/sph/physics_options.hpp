@@ -9,6 +9,9 @@ namespace hycoast::sph {
 enum class KernelType { kWendlandC2, kCubicSpline };
 enum class ViscosityType { kArtificial, kLaminar };
 enum class DensityDiffusionType { kNone, kMolteniColagrossi, kFourtakas };
+// Dynamic boundary conditions (Crespo et al. 2007) or their modified form
+// (English et al. 2022, modified_dbc.hpp).
+enum class BoundaryType { kDynamic, kModifiedDynamic };
 
 struct PhysicsOptions {
   double gravity = 9.81;              // m s-2, along -z
@@ -26,6 +29,7 @@ struct PhysicsOptions {
   // gradient away (still water at 0.5 m lost 7% of its bed pressure in 1 s).
   DensityDiffusionType density_diffusion = DensityDiffusionType::kFourtakas;
   double delta = 0.1;                 // density diffusion coefficient
+  BoundaryType boundary = BoundaryType::kDynamic;
   int boundary_layers = 3;            // layers of boundary particles on every wall
   int reorder_interval = 50;          // steps between reorderings of the fluid by cell
 

@@ -1,0 +1,12 @@
+# Tests of the SPH solver (issue 4). Label sph; comparisons with measured data
+# also validation. Every test runs single-threaded except the determinism
+# test, so `ctest -j2` keeps both CI cores busy.
+hycoast_add_gtest(test_sph_units LABELS sph
+  SOURCES test_sph_units.cpp LIBRARIES hycoast_sph TIMEOUT 120)
+hycoast_add_gtest(test_sph_still_water LABELS sph validation
+  SOURCES test_sph_still_water.cpp LIBRARIES hycoast_sph TIMEOUT 400)
+hycoast_add_gtest(test_sph_dambreak LABELS sph validation
+  SOURCES test_sph_dambreak.cpp LIBRARIES hycoast_sph hycoast_propagator TIMEOUT 400)
+hycoast_add_gtest(test_sph_piston LABELS sph validation
+  SOURCES test_sph_piston.cpp LIBRARIES hycoast_sph hycoast_propagator TIMEOUT 400)
+add_dependencies(test_sph_units sph_nearshore)

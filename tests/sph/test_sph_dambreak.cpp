@@ -1,0 +1,199 @@
+// Dam breaks (issue 4 acceptance, CI resolution):
+// - Lobovsky et al. (2014), H = 0.3 m, at dp = H/30 (the full-resolution
+//   comparison at H/60 and H/120 is scripts/sph_lobovsky_study.py): water
+//   levels H1-H4 against both measured runs, the arrival of the impact at
+//   pressure sensor 1, exact mass and no energy growth in the closed tank;
+// - Martin & Moyce (1952) surge front of a column a x 2a on a dry bed;
+// - determinism: the same case gives bit-identical particles for 1 and 2 threads.
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "hycoast/waves/analysis.hpp"
+#include "sph_test_support.hpp"
+
+using namespace hycoast::sph;
+
+namespace {
+
+const double kH = 0.3, kG = 9.81;
+
+std::string lobovsky_case(double dp, double duration) {
+  std::ifstream in(std::string(HYCOAST_SOURCE_DIR) + "/sph_nearshore/cases/lobovsky_dambreak.toml");
+  std::stringstream s;
+  s << in.rdbuf();
+  std::string text = s.str();
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    if (at == std::string::npos) throw std::runtime_error("lobovsky case: no '" + from + "'");
+    text.replace(at, from.size(), to);
+  };
+  replace("dp = 0.005", "dp = " + std::to_string(dp));
+  replace("duration = 1.05", "duration = " + std::to_string(duration));
+  return text;
+}
+
+hycoast::waves::TimeSeries lab_series(const std::string& file, double scale_t, double scale_v) {
+  hycoast::waves::TimeSeries s;
+  for (const auto& [t, v] : sph_test::read_columns(sph_test::data_path("lobovsky_2014/" + file))) {
+    if (!s.time.empty() && t <= s.time.back()) continue;
+    s.time.push_back(t * scale_t);
+    s.value.push_back(v * scale_v);
+  }
+  return s;
+}
+
+}  // namespace
+
+TEST(SphDamBreak, LobovskyCoarseWaterLevelsImpactMassEnergy) {
+  omp_set_num_threads(1);
+  const double time_scale = std::sqrt(kH / kG);  // t* = t (g/H)^0.5
+  CaseSetup setup = sph_test::setup_from_text(lobovsky_case(kH / 30, 6.0 * time_scale), "lobovsky_dambreak.toml");
+  const GaugeSampler sampler(setup.gauges, setup.bed);
+  Solver solver(std::move(setup.scene));
+  const int fluid = solver.fluid_count();
+  const double e0 = solver.energy().total();
+  const double released = solver.fluid_mass() * kG * kH / 2;  // potential energy of the column above the bed
+  const double mass0 = solver.fluid_mass();
+
+  // Gauges every 2 ms, energy at each sample.
+  std::vector<hycoast::waves::TimeSeries> level(4);
+  std::vector<double> p1_time, p1;
+  double worst_energy = -1e300;
+  long k = 0;
+  const double end = 6.0 * time_scale, interval = 0.002;
+  while (true) {
+    if (solver.time() >= k * interval - 1e-9) {
+      const GaugeReading r = sampler.sample(solver);
+      for (int g = 0; g < 4; ++g) {
+        level[g].time.push_back(solver.time());
+        level[g].value.push_back(r.depth[g]);
+      }
+      p1_time.push_back(solver.time());
+      p1.push_back(r.pressure[0]);
+      worst_energy = std::max(worst_energy, (solver.energy().total() - e0) / released);
+      ++k;
+    }
+    if (solver.time() >= end - 1e-9) break;
+    solver.step(std::min(k * interval, end) - solver.time());
+  }
+
+  // Water levels: ARMAE over t* <= 6 against each measured run, mean of the runs.
+  const std::vector<std::vector<std::string>> runs{{"H1_2.dat"}, {"H2_3.dat", "H2_4.dat"},
+                                                   {"H3_3.dat", "H3_4.dat"}, {"H4_4.dat", "H4_5.dat"}};
+  // Bounds at H/30, where this solver scores about 0.02 / 0.08 / 0.10 / 0.15;
+  // the issue's H/60 targets are 0.15 (H1-H3) and 0.20 (H4).
+  const double bound[4] = {0.05, 0.15, 0.15, 0.20};
+  for (int g = 0; g < 4; ++g) {
+    double sum = 0;
+    for (const std::string& file : runs[g]) sum += hycoast::waves::armae(level[g], lab_series(file, time_scale, kH));
+    const double score = sum / runs[g].size();
+    std::cout << "H" << g + 1 << " ARMAE " << score << "\n";
+    RecordProperty("armae_H" + std::to_string(g + 1), std::to_string(score));
+    EXPECT_LT(score, bound[g]) << "gauge H" << g + 1;
+  }
+
+  // Impact at sensor 1: arrival (first p > rho g H / 2) within 5% of the measured one.
+  const auto lab = lab_series("sensor_1.dat", 1.0, 1.0);
+  double lab_arrival = 0, model_arrival = 0, model_peak = 0;
+  for (std::size_t i = 0; i < lab.time.size(); ++i)
+    if (lab.value[i] > 0.5) {
+      lab_arrival = lab.time[i];
+      break;
+    }
+  for (std::size_t i = 0; i < p1.size(); ++i)
+    if (p1[i] / (1000 * kG * kH) > 0.5) {
+      model_arrival = p1_time[i] / time_scale;
+      break;
+    }
+  for (std::size_t i = 0; i < p1.size(); ++i)
+    if (p1_time[i] / time_scale < model_arrival + 0.2) model_peak = std::max(model_peak, p1[i] / (1000 * kG * kH));
+  std::cout << "sensor 1: arrival t* " << model_arrival << " (measured " << lab_arrival << "), first peak p/(rho g H) "
+            << model_peak << " (measured 3.04)\n";
+  RecordProperty("sensor1_arrival", std::to_string(model_arrival));
+  RecordProperty("sensor1_first_peak", std::to_string(model_peak));
+  EXPECT_NEAR(model_arrival, lab_arrival, 0.05 * lab_arrival);
+
+  // Mass: fixed particle masses, none lost. Energy: never created.
+  EXPECT_EQ(solver.fluid_count(), fluid);
+  EXPECT_EQ(solver.removed_count(), 0);
+  EXPECT_DOUBLE_EQ(solver.fluid_mass(), mass0);
+  std::cout << "energy growth / released potential energy: " << worst_energy << "\n";
+  EXPECT_LT(worst_energy, 1e-3);
+}
+
+TEST(SphDamBreak, MartinMoyceSurgeFront) {
+  omp_set_num_threads(1);
+  // Column of width a and height 2a (n^2 = 2), a = 2.25 in, tank 6a long.
+  // The experiment's time origin is uncertain (the column was released by
+  // bursting a diaphragm; every model runs ahead of the early points), so the
+  // comparison fits one time-origin shift of the data, bounded by |s| <= 0.35
+  // (about 0.02 s), and then requires the front within 5% at every point up to
+  // Z = 5 (the far wall is at Z = 6). Unshifted, the front must still lie within 20%.
+  const double a = 0.05715, dp = a / 20;
+  std::ostringstream text;
+  text << "[simulation]\ndp = " << dp << "\nduration = 1.0\n[physics]\nboundary = \"mdbc\"\n"
+       << "[domain]\nx_min = 0.0\nx_max = " << 6 * a << "\nwall_top = " << 3 * a << "\n[seabed]\nz = 0.0\n"
+       << "[[fluid]]\nx_max = " << a << "\nz_max = " << 2 * a << "\n";
+  CaseSetup setup = sph_test::setup_from_text(text.str(), "martin_moyce.toml");
+  Solver solver(std::move(setup.scene));
+  const double time_scale = std::sqrt(a / (2 * kG));  // T = t (2g/a)^0.5
+  std::vector<std::pair<double, double>> data;
+  for (const auto& point : sph_test::read_columns(sph_test::data_path("martin_moyce_1952.txt")))
+    if (point.second <= 5.0) data.push_back(point);
+  ASSERT_EQ(data.size(), 6u);
+  hycoast::waves::TimeSeries front;  // Z(T) of the model, every 0.02 in T
+  const double end = data.back().first + 0.5;
+  for (double T = 0; T <= end + 1e-9; T += 0.02) {
+    while (solver.time() < T * time_scale - 1e-12) solver.step(T * time_scale - solver.time());
+    double x = 0;
+    const auto& p = solver.particles();
+    for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) x = std::max(x, p.x[i]);
+    front.time.push_back(T);
+    front.value.push_back((x + 0.5 * dp) / a);  // a particle stands for the cell around it
+  }
+  auto worst_error = [&](double shift) {
+    double worst = 0;
+    for (const auto& [T, Z] : data)
+      worst = std::max(worst, std::fabs(hycoast::waves::interpolate(front, T - shift) / Z - 1.0));
+    return worst;
+  };
+  double best_shift = 0, best = worst_error(0.0);
+  const double unshifted = best;
+  for (double shift = -0.35; shift <= 0.35 + 1e-9; shift += 0.005)
+    if (worst_error(shift) < best) {
+      best = worst_error(shift);
+      best_shift = shift;
+    }
+  for (const auto& [T, Z] : data)
+    std::cout << "T " << T << ": Z measured " << Z << ", model " << hycoast::waves::interpolate(front, T)
+              << ", model with the time origin shifted by " << best_shift << ": "
+              << hycoast::waves::interpolate(front, T - best_shift) << "\n";
+  std::cout << "worst front error: " << unshifted << " unshifted, " << best << " with the fitted shift "
+            << best_shift << "\n";
+  RecordProperty("front_error_unshifted", std::to_string(unshifted));
+  RecordProperty("front_error_shifted", std::to_string(best));
+  RecordProperty("time_origin_shift", std::to_string(best_shift));
+  EXPECT_LT(unshifted, 0.20);
+  EXPECT_LT(best, 0.05);
+}
+
+TEST(SphDamBreak, DeterministicForAnyThreadCount) {
+  const double time_scale = std::sqrt(kH / kG);
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    CaseSetup setup = sph_test::setup_from_text(lobovsky_case(kH / 30, 0.5 * time_scale));
+    Solver solver(std::move(setup.scene));
+    while (solver.time() < 0.5 * time_scale) solver.step();
+    return solver.particles();
+  };
+  const ParticleArrays first = run(2), second = run(2), single = run(1);
+  ASSERT_EQ(first.size(), second.size());
+  EXPECT_TRUE(first.x == second.x && first.z == second.z && first.vx == second.vx && first.vz == second.vz &&
+              first.density == second.density);
+  EXPECT_TRUE(first.x == single.x && first.z == single.z && first.vx == single.vx && first.density == single.density);
+}

@@ -1,0 +1,316 @@
+// Unit tests of the SPH physics headers, the case loader and the executable's
+// contract (exit statuses, no partial output).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "hycoast/input_error.hpp"
+#include "hycoast/sph/density_diffusion.hpp"
+#include "hycoast/sph/equation_of_state.hpp"
+#include "hycoast/sph/interaction_setup.hpp"
+#include "hycoast/sph/kernels.hpp"
+#include "hycoast/sph/modified_dbc.hpp"
+#include "hycoast/sph/piston.hpp"
+#include "hycoast/sph/run.hpp"
+#include "hycoast/sph/snapshots.hpp"
+#include "hycoast/sph/viscosity.hpp"
+#include "sph_test_support.hpp"
+
+using namespace hycoast::sph;
+
+namespace {
+
+template <class Kernel>
+double kernel_integral(const Kernel& k) {
+  // Midpoint rule on a grid 200 cells across the support.
+  const double r = k.support_radius(), step = r / 100.0;
+  double sum = 0;
+  for (double x = -r + step / 2; x < r; x += step)
+    for (double z = -r + step / 2; z < r; z += step) sum += k.value(std::hypot(x, z)) * step * step;
+  return sum;
+}
+
+template <class Kernel>
+void expect_gradient_matches_derivative(const Kernel& k) {
+  const double h = k.smoothing_length;
+  for (double q : {0.1, 0.5, 0.9, 1.1, 1.5, 1.9}) {
+    const double r = q * h, e = 1e-6 * h;
+    const double derivative = (k.value(r + e) - k.value(r - e)) / (2 * e);
+    EXPECT_NEAR(k.gradient_factor(r) * r, derivative, 1e-6 * std::fabs(derivative) + 1e-9) << "q = " << q;
+  }
+  EXPECT_EQ(k.value(2.0 * h), 0.0);
+  EXPECT_EQ(k.gradient_factor(2.0 * h), 0.0);
+}
+
+const char* kTank = R"(
+[simulation]
+dp = 0.02
+duration = 0.1
+[domain]
+x_min = 0.0
+x_max = 0.6
+wall_top = 0.5
+[seabed]
+z = 0.0
+[[fluid]]
+x_max = 0.4
+z_max = 0.3
+)";
+
+}  // namespace
+
+TEST(SphKernels, NormalisedToOne) {
+  EXPECT_NEAR(kernel_integral(WendlandC2::make(0.02)), 1.0, 1e-4);
+  EXPECT_NEAR(kernel_integral(CubicSpline::make(0.02)), 1.0, 1e-4);
+}
+
+TEST(SphKernels, GradientIsTheDerivative) {
+  expect_gradient_matches_derivative(WendlandC2::make(0.03));
+  expect_gradient_matches_derivative(CubicSpline::make(0.03));
+}
+
+TEST(SphEquationOfState, TaitInverseAndSoundSpeed) {
+  const TaitEquationOfState eos = TaitEquationOfState::make(1000.0, 20.0);
+  EXPECT_DOUBLE_EQ(eos.stiffness, 400.0 * 1000.0 / 7.0);
+  for (double p : {0.0, 981.0, 9810.0, 50000.0}) EXPECT_NEAR(eos.pressure(eos.density_at_pressure(p)), p, 1e-8 * (p + 1));
+  // c^2 = dp/drho.
+  const double rho = 1010.0, e = 1e-4;
+  const double c2 = (eos.pressure(rho + e) - eos.pressure(rho - e)) / (2 * e);
+  EXPECT_NEAR(eos.local_sound_speed(rho), std::sqrt(c2), 1e-6);
+  // Elastic energy: de/drho = p / rho^2, e(rho0) = 0.
+  EXPECT_EQ(eos.elastic_energy(1000.0), 0.0);
+  const double de = (eos.elastic_energy(rho + e) - eos.elastic_energy(rho - e)) / (2 * e);
+  EXPECT_NEAR(de, eos.pressure(rho) / (rho * rho), 1e-6 * de);
+}
+
+TEST(SphDensityDiffusion, FourtakasLeavesHydrostaticAloneMolteniDoesNot) {
+  const double h = 0.02, c0 = 20, rho0 = 1000, g = 9.81;
+  const WendlandC2 k = WendlandC2::make(h);
+  const TaitEquationOfState eos = TaitEquationOfState::make(rho0, c0);
+  // Particle a 0.01 m below b in still water.
+  Pair pair;
+  pair.dx = 0.003;
+  pair.dz = -0.01;
+  pair.distance2 = pair.dx * pair.dx + pair.dz * pair.dz;
+  pair.gradient_factor = k.gradient_factor(std::sqrt(pair.distance2));
+  const double rho_b = eos.density_at_pressure(rho0 * g * 0.2);
+  const double rho_a = rho_b + rho0 * g * 0.01 / (c0 * c0);  // linear hydrostatic difference
+  const FourtakasDiffusion fourtakas{0.1, h, 0.01 * h * h, rho0 * g / (c0 * c0)};
+  const MolteniColagrossiDiffusion molteni{0.1, h, 0.01 * h * h};
+  const double m = rho0 * 0.0004;
+  const double d_molteni = molteni.term(pair, m, rho_a, rho_b, c0);
+  EXPECT_LT(d_molteni, 0.0);  // the denser (deeper) particle loses density
+  EXPECT_NEAR(fourtakas.term(pair, m, rho_a, rho_b, c0), 0.0, 1e-9 * std::fabs(d_molteni));
+  // A dynamic excess on a is diffused by both.
+  EXPECT_LT(fourtakas.term(pair, m, rho_a + 1.0, rho_b, c0), 0.0);
+}
+
+TEST(SphViscosity, ArtificialOnlyOnApproachAndOpposesIt) {
+  const WendlandC2 k = WendlandC2::make(0.02);
+  const ArtificialViscosity visc{0.1, 0.02, 0.01 * 0.02 * 0.02};
+  Pair pair;
+  pair.dx = 0.02;
+  pair.distance2 = 0.0004;
+  pair.gradient_factor = k.gradient_factor(0.02);
+  double ax = 0, az = 0;
+  pair.dvx = 0.1;  // separating
+  visc.accumulate(pair, 0.4, 1000, 1000, 20, 20, 1.0, ax, az);
+  EXPECT_EQ(ax, 0.0);
+  pair.dvx = -0.1;  // approaching: a is decelerated relative to b (pushed to +x)
+  visc.accumulate(pair, 0.4, 1000, 1000, 20, 20, 1.0, ax, az);
+  EXPECT_GT(ax, 0.0);
+  double ax0 = 0, az0 = 0;
+  visc.accumulate(pair, 0.4, 1000, 1000, 20, 20, 0.0, ax0, az0);  // boundary factor 0
+  EXPECT_EQ(ax0, 0.0);
+  // Laminar: the relative velocity is damped.
+  const LaminarViscosity laminar{1e-3, 0.01 * 0.02 * 0.02};
+  double lx = 0, lz = 0;
+  laminar.accumulate(pair, 0.4, 1000, 1000, 20, 20, 1.0, lx, lz);
+  EXPECT_GT(lx, 0.0);
+}
+
+TEST(SphWavemaker, BieselLimitsAndDispersion) {
+  EXPECT_NEAR(biesel_height_ratio(1e-3) / 1e-3, 1.0, 1e-3);  // shallow water: H/S = kd
+  EXPECT_NEAR(biesel_height_ratio(10.0), 2.0, 1e-6);           // deep water: H/S = 2
+  const double omega = 2 * M_PI / 1.5, d = 0.4, g = 9.81;
+  const double k = dispersion_wavenumber(omega, d, g);
+  EXPECT_NEAR(g * k * std::tanh(k * d), omega * omega, 1e-10);
+  PistonMotion piston(0.1, 1.5, 3.0);
+  EXPECT_DOUBLE_EQ(piston.displacement(0.0), 0.0);
+  EXPECT_NEAR(piston.displacement(3.0 + 0.375), 0.05, 1e-12);  // after the ramp, a quarter period
+  const double e = 1e-6;
+  for (double t : {0.4, 1.7, 3.2})
+    EXPECT_NEAR(piston.velocity(t), (piston.displacement(t + e) - piston.displacement(t - e)) / (2 * e), 1e-7);
+}
+
+TEST(SphCellList, FindsExactlyTheNeighboursOfBruteForce) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(0.0, 1.0), uz(-0.3, 0.2);
+  const int n = 2000;
+  const double h = 0.02, support = 2 * h;
+  std::vector<double> x(n), z(n);
+  for (int i = 0; i < n; ++i) {
+    x[i] = ux(rng);
+    z[i] = uz(rng);
+  }
+  CellList cells;
+  cells.configure(0.0, 1.0, -0.3, 0.2, support);
+  cells.build(x.data(), z.data(), n);
+  const CellGridView grid = cells.view();
+  for (int a = 0; a < n; a += 37) {
+    std::vector<int> found, expected;
+    auto visit = [&](int b) {
+      if (std::hypot(x[a] - x[b], z[a] - z[b]) < support) found.push_back(b);
+    };
+    grid.for_each_neighbour(x[a], z[a], visit);
+    for (int b = 0; b < n; ++b)
+      if (std::hypot(x[a] - x[b], z[a] - z[b]) < support) expected.push_back(b);
+    std::sort(found.begin(), found.end());
+    EXPECT_EQ(found, expected) << "particle " << a;
+  }
+}
+
+TEST(SphCase, TankGeometryAndExactMass) {
+  const CaseSetup setup = sph_test::setup_from_text(kTank);
+  const Scene& s = setup.scene;
+  const int fluid = int(s.particles.size()) - s.boundary_count;
+  EXPECT_EQ(fluid, 20 * 15);  // 0.4 m x 0.3 m at dp 0.02
+  Solver solver(sph_test::setup_from_text(kTank).scene);
+  EXPECT_NEAR(solver.fluid_mass(), 1000.0 * 0.4 * 0.3, 1e-9);
+  // Bed + two walls, 3 layers each: every fluid particle has a full kernel of boundary below.
+  double min_fluid_z = 1e9, max_boundary_z_under = -1e9;
+  for (std::size_t i = 0; i < s.particles.size(); ++i) {
+    if (int(i) >= s.boundary_count)
+      min_fluid_z = std::min(min_fluid_z, s.particles.z[i]);
+    else if (s.particles.x[i] > 0 && s.particles.x[i] < 0.6)
+      max_boundary_z_under = std::max(max_boundary_z_under, s.particles.z[i]);
+  }
+  EXPECT_NEAR(min_fluid_z, 0.01, 1e-12);
+  EXPECT_NEAR(max_boundary_z_under, -0.01, 1e-12);
+  // Hydrostatic initial pressure at the deepest fluid particle.
+  double p_max = 0;
+  for (std::size_t i = s.boundary_count; i < s.particles.size(); ++i) p_max = std::max(p_max, s.particles.pressure[i]);
+  EXPECT_NEAR(p_max, 1000 * 9.81 * 0.29, 1e-6 * p_max);
+}
+
+TEST(SphCase, ErrorsNameTheFieldAndWhatWasExpected) {
+  auto message = [](const std::string& text) -> std::string {
+    try {
+      sph_test::setup_from_text(text, "bad.toml");
+    } catch (const hycoast::InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  std::string t = kTank;
+  EXPECT_NE(message(t + "[physics]\nfrction = 1\n").find("frction"), std::string::npos);
+  std::string no_dp = t;
+  no_dp.replace(no_dp.find("dp = 0.02"), 9, "");
+  EXPECT_NE(message(no_dp).find("simulation.dp"), std::string::npos);
+  std::string outside = t;
+  outside.replace(outside.find("x_max = 0.4"), 11, "x_max = 0.9");
+  EXPECT_NE(message(outside).find("fluid"), std::string::npos);
+  std::string bad_bed = t;
+  bad_bed.replace(bad_bed.find("z = 0.0"), 7, "file = \"no_such_bed.txt\"");
+  EXPECT_NE(message(bad_bed).find("no_such_bed.txt"), std::string::npos);
+  EXPECT_NE(message(t + "[physics]\nkernel = \"gauss\"\n").find("physics.kernel"), std::string::npos);
+}
+
+TEST(SphIntegrator, FreeFallIsExact) {
+  // One fluid particle far from everything: position Verlet integrates constant
+  // gravity exactly, z(t) = z0 - g t^2 / 2, whatever the steps.
+  CaseSetup setup = sph_test::setup_from_text(R"(
+[simulation]
+dp = 0.02
+duration = 0.2
+[domain]
+x_min = 0.0
+x_max = 1.0
+wall_top = 0.1
+[seabed]
+z = 0.0
+[[fluid]]
+x_min = 0.48
+x_max = 0.5
+z_min = 1.0
+z_max = 1.02
+)");
+  Solver solver(std::move(setup.scene));
+  ASSERT_EQ(solver.fluid_count(), 1);
+  while (solver.time() < 0.2) solver.step(0.2 - solver.time());
+  const double z = solver.particles().z.back();
+  EXPECT_NEAR(z, 1.01 - 0.5 * 9.81 * solver.time() * solver.time(), 1e-12);
+}
+
+TEST(SphModifiedDbc, GhostExtrapolationIsHydrostaticInStillWater) {
+  CaseSetup setup = sph_test::setup_from_text(std::string(kTank) + "[physics]\nboundary = \"mdbc\"\n");
+  Solver solver(std::move(setup.scene));
+  solver.refresh();
+  // Bed particles under the middle of the column: rho_b extrapolated to their
+  // depth below the surface (0.3 m + their depth below the bed).
+  const TaitEquationOfState eos = TaitEquationOfState::make(1000.0, solver.sound_speed());
+  const auto& p = solver.particles();
+  int checked = 0;
+  for (int i = 0; i < solver.boundary_count(); ++i) {
+    if (p.x[i] < 0.1 || p.x[i] > 0.3 || p.z[i] > 0) continue;
+    const double expected = eos.density_at_pressure(1000 * 9.81 * (0.3 - p.z[i]));
+    EXPECT_NEAR(p.density[i], expected, 0.02 * (expected - 1000.0)) << "z = " << p.z[i];
+    ++checked;
+  }
+  EXPECT_GT(checked, 20);
+}
+
+TEST(SphOutput, SnapshotAndCollection) {
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/sph/snapshot_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  Solver solver(sph_test::setup_from_text(kTank).scene);
+  SnapshotWriter writer(dir, "particles");
+  writer.write(solver);
+  solver.step();
+  writer.write(solver);
+  std::ifstream vtu(dir + "/particles_0001.vtu", std::ios::binary);
+  std::string head(400, '\0');
+  vtu.read(head.data(), 400);
+  EXPECT_NE(head.find("NumberOfPoints=\"" + std::to_string(solver.particle_count()) + "\""), std::string::npos);
+  std::ifstream pvd(dir + "/particles.pvd");
+  std::stringstream all;
+  all << pvd.rdbuf();
+  EXPECT_NE(all.str().find("particles_0001.vtu"), std::string::npos);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/particles_0002.vtu"));
+}
+
+TEST(SphApp, BadInputExitsTwoWithoutOutput) {
+  const std::string exe = std::string(HYCOAST_BINARY_DIR) + "/sph_nearshore/sph_nearshore";
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/sph/app_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir + "/bad.toml");
+    f << kTank << "[[gauge]]\nname = \"g\"\ntype = \"presure\"\nx = 0.1\nz = 0.1\n";
+  }
+  const std::string out = dir + "/out";
+  const int status = std::system((exe + " " + dir + "/bad.toml -o " + out + " -q 2> " + dir + "/err.txt").c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream err(dir + "/err.txt");
+  std::stringstream e;
+  e << err.rdbuf();
+  EXPECT_NE(e.str().find("gauge"), std::string::npos) << e.str();
+  EXPECT_NE(e.str().find("bad.toml"), std::string::npos) << e.str();
+  EXPECT_FALSE(std::filesystem::exists(out));
+  EXPECT_EQ(WEXITSTATUS(std::system((exe + " --help > /dev/null").c_str())), 0);
+  EXPECT_EQ(WEXITSTATUS(std::system((exe + " --version > /dev/null").c_str())), 0);
+  EXPECT_EQ(WEXITSTATUS(std::system((exe + " --no-such-option 2> /dev/null").c_str())), 2);
+}
+
+TEST(SphApp, EstimateReportsCountsStepsAndTime) {
+  const std::string text = estimate(sph_test::setup_from_text(kTank), 2);
+  EXPECT_NE(text.find("300 fluid"), std::string::npos) << text;
+  EXPECT_NE(text.find("expected steps"), std::string::npos);
+  EXPECT_NE(text.find("wall time"), std::string::npos);
+}
