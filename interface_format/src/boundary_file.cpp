@@ -2,11 +2,10 @@
 #include "hycoast/boundary_file.hpp"
 
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
 #include <fstream>
-#include <limits>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -676,8 +675,6 @@ class Reader {
   void netcdf_read(int status, const std::string& field) const {
     if (status != NC_NOERR) fail(field, std::string("cannot read (") + nc_strerror(status) + "): truncated or corrupt file");
   }
-
-  int id() const { return ncid_; }
 
  private:
   static std::string list(const std::vector<std::string>& names) {
