@@ -26,7 +26,11 @@ struct TimeseriesStation {
 class TimeseriesWriter {
  public:
   // `attributes` become global attributes (title, summary, history, source, ...);
-  // Conventions, featureType and date_created are set by the writer.
+  // Conventions and featureType are set by the writer, date_created too unless
+  // `attributes` gives it. Time units as in boundary_file.hpp (kTimeUnits).
+  // Throws std::invalid_argument for no station, no variable, duplicated or
+  // empty names, or a variable without units. NaN values are written as
+  // they are (a dry probe); append() requires strictly increasing times.
   TimeseriesWriter(const std::string& path, const std::vector<TimeseriesStation>& stations,
                    const std::vector<TimeseriesVariable>& variables,
                    const std::map<std::string, std::string>& attributes);
