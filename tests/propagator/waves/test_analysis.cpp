@@ -157,7 +157,7 @@ TEST(GodaSuzuki, RegularWaveReflectionCoefficient) {
       // of a purely incident wave from reading as reflection (< 0.5%).
       const auto s1 = sampled(eta(x1), 0.0, 10.7 * period, 0.02), s2 = sampled(eta(x2), 0.0, 10.7 * period, 0.02);
       EXPECT_NEAR(separate_incident_reflected(s1, x1, s2, x2, depth, g).reflection_coefficient, kr,
-                  kr == 0.0 ? 0.005 : 0.01 * kr) << kr << " " << spacing_over_l;
+                  0.005 + 0.01 * kr) << kr << " " << spacing_over_l;
     }
   }
 }

@@ -3,6 +3,7 @@
 
 #include <netcdf.h>
 
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -360,4 +361,26 @@ TEST(SolitaryWave, PeakWidthAndCelerity) {
   // Default: a still start, eta(0) = 1e-4 H.
   auto d = signal_from("[wave]\ntype = \"solitary\"\nheight = 0.03\n", depth);
   EXPECT_NEAR(d->elevation(0.0), 1e-4 * height, 1e-10 * height);
+}
+
+TEST(FileSignal, PrimeLengthRecordIsFast) {
+  // 100003 samples (a prime): padded to an FFT length with small factors, so
+  // building the signal takes well under a second instead of minutes.
+  const std::string path = std::string(HYCOAST_BINARY_DIR) + "/tests/waves_prime.csv";
+  double mean = 0.0;
+  {
+    std::ofstream out(path);
+    out.precision(12);
+    for (int i = 0; i < 100003; ++i) {
+      out << i * 0.01 << " " << 0.01 * std::sin(2 * kPi * i * 0.01 / 1.7) << "\n";
+      mean += 0.01 * std::sin(2 * kPi * i * 0.01 / 1.7) / 100003;
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  auto s = signal_from("[wave]\ntype = \"file\"\npath = \"" + path + "\"\nramp_periods = 0\n", 0.5);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  EXPECT_LT(seconds, 10.0);  // O(N^2) would take minutes
+  EXPECT_NEAR(s->characteristic_period(), 1.7, 0.01);
+  EXPECT_NEAR(s->elevation(0.01 * 5000), 0.01 * std::sin(2 * kPi * 50.0 / 1.7) - mean, 1e-9);
+  std::remove(path.c_str());
 }

@@ -9,6 +9,7 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "fft_length.hpp"
 #include "hycoast/waves/incident_signal.hpp"
 
 namespace hycoast::waves {
@@ -120,7 +121,8 @@ ZeroCrossingStatistics zero_crossing_impl(const double* y, std::size_t count, co
   return stats;
 }
 
-// The part of `series` inside `window`, resampled at its median interval.
+// The part of `series` inside `window`, resampled at its median interval
+// (the FFT-based analyses use it).
 struct Uniform {
   double t0 = 0.0, dt = 0.0;
   std::vector<double> value;
@@ -144,8 +146,10 @@ Uniform resample_uniform(const TimeSeries& series, Window window, const char* wh
   Uniform out;
   out.t0 = inside.time.front();
   out.dt = steps[steps.size() / 2];
-  const auto count = static_cast<std::size_t>(
-      std::floor((inside.time.back() - out.t0) / out.dt * (1.0 + 1e-9))) + 1;
+  // Cut to a length with small prime factors (fft_length.hpp): at most a few
+  // percent of the window's end.
+  const auto count = fft_length_at_most(static_cast<std::size_t>(
+      std::floor((inside.time.back() - out.t0) / out.dt * (1.0 + 1e-9))) + 1);
   out.value.resize(count);
   for (std::size_t i = 0; i < count; ++i) out.value[i] = interpolate(inside, out.t0 + static_cast<double>(i) * out.dt);
   return out;

@@ -12,6 +12,7 @@
 
 #include <unsupported/Eigen/FFT>
 
+#include "fft_length.hpp"
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
 #include "hycoast/waves/linear_theory.hpp"
@@ -199,13 +200,16 @@ class RecordedSignal : public IncidentSignal {
   RecordedSignal(const UniformRecord& record, double depth, double gravity, double ramp_periods,
                  const std::string& path)
       : t0_(record.t0), dt_(record.dt), depth_(depth) {
-    const std::size_t n = record.eta.size();
+    const std::size_t samples = record.eta.size();
     double mean = 0.0;
     for (double v : record.eta) mean += v;
-    mean /= static_cast<double>(n);
-    std::vector<double> centred(n);
-    for (std::size_t i = 0; i < n; ++i) centred[i] = record.eta[i] - mean;
-    eta_ = centred;
+    mean /= static_cast<double>(samples);
+    // Zero-padded to an FFT-friendly length (fft_length.hpp): the signal is 0
+    // after the record anyway.
+    const std::size_t n = fft_length_at_least(samples);
+    std::vector<double> centred(n, 0.0);
+    for (std::size_t i = 0; i < samples; ++i) centred[i] = record.eta[i] - mean;
+    eta_.assign(centred.begin(), centred.begin() + static_cast<long>(samples));
 
     Eigen::FFT<double> fft;
     std::vector<std::complex<double>> spectrum;
@@ -243,8 +247,8 @@ class RecordedSignal : public IncidentSignal {
       }
       std::vector<std::complex<double>> out;
       fft.inv(out, shaped);  // Eigen's inverse includes the 1/N
-      std::vector<double> real(n);
-      for (std::size_t i = 0; i < n; ++i) real[i] = out[i].real();
+      std::vector<double> real(samples);
+      for (std::size_t i = 0; i < samples; ++i) real[i] = out[i].real();
       return real;
     };
     flux_ = transfer_series([&](std::size_t j) { return omega[j] / wavenumber[j]; });
@@ -254,7 +258,7 @@ class RecordedSignal : public IncidentSignal {
       velocity_[level] = transfer_series(
           [&](std::size_t j) { return omega[j] * velocity_profile(wavenumber[j], depth, zs); });
     }
-    description_ = "file " + path + ": " + std::to_string(n) + " samples, dt=" + format(dt_) +
+    description_ = "file " + path + ": " + std::to_string(samples) + " samples, dt=" + format(dt_) +
                    " s from t=" + format(t0_) + " s, Tp=" + format(period_) + " s, mean " +
                    format(mean) + " m removed, ramp " + format(ramp_periods) + " Tp";
   }
