@@ -1,0 +1,38 @@
+// Per-particle rules of the step that are not pair physics: when a fluid
+// particle is lost, and the velocity factor of a damping zone. Called by the
+// OpenMP loops of Solver and by the CUDA kernels (one formula, one place).
+#pragma once
+
+#include <cmath>
+
+#include "hycoast/sph/host_device.hpp"
+#include "hycoast/sph/precision.hpp"
+
+namespace hycoast::sph {
+
+// A fluid particle is lost when it left the domain box, its velocity is not
+// finite, or its density left 0.7..1.3 rho0 (DualSPHysics' RhopOut limits).
+struct LossCriteria {
+  double x_min = 0, x_max = 0, z_min = 0, z_max = 0;
+  double reference_density = 1000;
+
+  HOST_DEVICE bool lost(position_t x, position_t z, real vx, real vz, real density) const {
+    const double rho = density;
+    return !(x >= x_min && x <= x_max && z >= z_min && z <= z_max && std::isfinite(double(vx)) &&
+             std::isfinite(double(vz)) && rho >= 0.7 * reference_density &&
+             rho <= 1.3 * reference_density);
+  }
+};
+
+// DualSPHysics damping: v *= 1 - dt rate s^2 (never below 0), s going 0 -> 1
+// from `start` to `end` along x and held at 1 beyond; 1 outside the zone.
+HOST_DEVICE inline double damping_factor(double start, double end, double rate, position_t x,
+                                         double dt) {
+  const double s = (x - start) / (end - start);
+  if (s <= 0.0) return 1.0;
+  const double s1 = s < 1.0 ? s : 1.0;
+  const double factor = 1.0 - dt * rate * s1 * s1;
+  return factor > 0.0 ? factor : 0.0;
+}
+
+}  // namespace hycoast::sph

@@ -1,0 +1,649 @@
+// The device-resident CUDA step of the SPH solver (backend "cuda").
+//
+// The whole particle state lives on the GPU during a run. One step does, in
+// the order of Solver::step (solver.cpp) and with the same HOST_DEVICE
+// functions, one thread per particle:
+//   remove lost fluid (stable compaction) -> reorder the fluid by cell every
+//   reorder_interval steps -> cell list (stable radix sort by cell, cell
+//   starts by histogram + scan) -> [mDBC] -> pressure -> interaction ->
+//   reduction for the Monaghan & Kos time step -> predictor -> moving bodies
+//   -> cell list, [mDBC], pressure, interaction -> corrector -> moving bodies
+//   -> damping.
+// The host sees three small transfers per step: the count of lost fluid, the
+// time-step maxima and the pair count; moving bodies upload their particles'
+// positions and velocities (evaluated on the host by their PrescribedMotion).
+//
+// Same results as the CPU: the neighbour walk visits particles in the same
+// order (the radix sort is stable, as the CPU's counting sort), every
+// particle gathers its own sums (no atomics on floating-point values), the
+// maxima are exact whatever the order, and the build compiles device code
+// without fused multiply-add contraction (-fmad=false, CMakeLists.txt), as
+// the x86-64 host code has none: the two backends are meant to agree bit for
+// bit, which tests/gpu checks.
+#include <cub/cub.cuh>
+#include <cuda_runtime.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <sstream>
+#include <stdexcept>
+#include <utility>
+#include <vector>
+
+#include "hycoast/input_error.hpp"
+#include "hycoast/sph/backend.hpp"
+#include "hycoast/sph/backend_rules.hpp"
+#include "hycoast/sph/interaction_setup.hpp"
+#include "hycoast/sph/modified_dbc.hpp"
+#include "hycoast/sph/solver.hpp"
+#include "hycoast/sph/symplectic.hpp"
+
+namespace hycoast::sph {
+namespace {
+
+void check(cudaError_t status, const char* what) {
+  if (status != cudaSuccess)
+    throw std::runtime_error(std::string("CUDA backend: ") + what + ": " + cudaGetErrorString(status));
+}
+
+// An owning device allocation of `size` elements (contents undefined).
+template <class T>
+class DeviceArray {
+ public:
+  DeviceArray() = default;
+  explicit DeviceArray(std::size_t size) { resize(size); }
+  ~DeviceArray() {
+    if (data_) cudaFree(data_);
+  }
+  DeviceArray(const DeviceArray&) = delete;
+  DeviceArray& operator=(const DeviceArray&) = delete;
+  void resize(std::size_t size) {
+    if (size <= size_) return;
+    if (data_) check(cudaFree(data_), "cudaFree");
+    data_ = nullptr;
+    check(cudaMalloc(&data_, std::max<std::size_t>(size, 1) * sizeof(T)), "cudaMalloc");
+    size_ = size;
+  }
+  T* data() { return data_; }
+  const T* data() const { return data_; }
+  void swap(DeviceArray& other) {
+    std::swap(data_, other.data_);
+    std::swap(size_, other.size_);
+  }
+
+ private:
+  T* data_ = nullptr;
+  std::size_t size_ = 0;
+};
+
+template <class T>
+void upload(T* device, const T* host, std::size_t count) {
+  if (count) check(cudaMemcpy(device, host, count * sizeof(T), cudaMemcpyHostToDevice), "upload");
+}
+template <class T>
+void download(T* host, const T* device, std::size_t count) {
+  if (count) check(cudaMemcpy(host, device, count * sizeof(T), cudaMemcpyDeviceToHost), "download");
+}
+template <class T>
+void copy_on_device(T* to, const T* from, std::size_t count) {
+  if (count) check(cudaMemcpyAsync(to, from, count * sizeof(T), cudaMemcpyDeviceToDevice), "copy");
+}
+
+constexpr int kBlock = 128;
+int blocks_for(int n) { return (n + kBlock - 1) / kBlock; }
+
+// The integrated state (one set is the current state, one the state at t^n,
+// which doubles as scratch space for compaction and reordering).
+struct StateArrays {
+  DeviceArray<position_t> x, z;
+  DeviceArray<real> vx, vz, density;
+  void resize(std::size_t n) {
+    x.resize(n);
+    z.resize(n);
+    vx.resize(n);
+    vz.resize(n);
+    density.resize(n);
+  }
+  void swap(StateArrays& o) {
+    x.swap(o.x);
+    z.swap(o.z);
+    vx.swap(o.vx);
+    vz.swap(o.vz);
+    density.swap(o.density);
+  }
+};
+
+// Reduced over particles by atomics on the bit patterns of non-negative
+// doubles (ordered as the values) and integer sums: exact in any order.
+struct StepReductions {
+  unsigned long long max_acceleration2;  // fluid only, as Solver::step
+  unsigned long long max_density;
+  unsigned long long max_viscous_rate;
+  unsigned long long pairs;
+  unsigned int lost;
+};
+
+// ---------------------------------------------------------------------------
+// Kernels: thin loops over particles around the shared HOST_DEVICE physics.
+
+__global__ void count_lost_kernel(LossCriteria criteria, int boundary_count, int count,
+                                  const position_t* x, const position_t* z, const real* vx,
+                                  const real* vz, const real* density, int* keep,
+                                  StepReductions* out) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const bool lost = i >= boundary_count && criteria.lost(x[i], z[i], vx[i], vz[i], density[i]);
+  keep[i] = lost ? 0 : 1;
+  if (lost) atomicAdd(&out->lost, 1u);
+}
+
+__global__ void cell_of_kernel(CellGridView grid, int count, const position_t* x, const position_t* z,
+                               int* cell, int* index, int* cell_count) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  const int c = grid.cell_z(z[i]) * grid.nx + grid.cell_x(x[i]);
+  cell[i] = c;
+  index[i] = i;
+  atomicAdd(&cell_count[c], 1);
+}
+
+// Particle k of the new order takes the boundary particle k (k < nb) or the
+// fluid particle order[k - nb].
+__global__ void gather_kernel(int boundary_count, int count, const int* fluid_order,
+                              const position_t* x, const position_t* z, const real* vx,
+                              const real* vz, const real* density, position_t* nx_, position_t* nz_,
+                              real* nvx, real* nvz, real* ndensity) {
+  const int k = blockIdx.x * blockDim.x + threadIdx.x;
+  if (k >= count) return;
+  const int from = k < boundary_count ? k : fluid_order[k - boundary_count];
+  nx_[k] = x[from];
+  nz_[k] = z[from];
+  nvx[k] = vx[from];
+  nvz[k] = vz[from];
+  ndensity[k] = density[from];
+}
+
+template <class Kernel>
+__global__ void modified_dbc_kernel(Kernel kernel, ParticleView p, CellGridView grid,
+                                    const double* ghost_dx, const double* ghost_dz,
+                                    real reference_density, real* density) {
+  const int b = blockIdx.x * blockDim.x + threadIdx.x;
+  if (b >= p.boundary_count) return;
+  density[b] = modified_dbc_density(kernel, p, grid, p.x[b], p.z[b], p.x[b] + ghost_dx[b],
+                                    p.z[b] + ghost_dz[b], reference_density);
+}
+
+__global__ void pressure_kernel(TaitEquationOfState eos, int count, const real* density, real* pressure) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < count) pressure[i] = eos.pressure(density[i]);
+}
+
+template <class In>
+__global__ void __launch_bounds__(kBlock) interaction_kernel(In interaction, ParticleView p, CellGridView grid,
+                                                            DerivativeView out) {
+  const int a = blockIdx.x * blockDim.x + threadIdx.x;
+  if (a < p.count) interaction.compute(a, p, grid, out);
+}
+
+__device__ void atomic_max_non_negative(unsigned long long* target, double value) {
+  atomicMax(target, static_cast<unsigned long long>(__double_as_longlong(value)));
+}
+
+// max as std::max(m, v) in Solver::step: a NaN candidate never replaces m.
+__device__ double keep_max(double m, double v) { return m < v ? v : m; }
+
+__global__ void reduce_kernel(int boundary_count, int count, bool maxima, const real* ax, const real* az,
+                              const real* density, const real* viscous_rate, const int* neighbours,
+                              StepReductions* out) {
+  double accel2 = 0, rho = 0, rate = 0;
+  unsigned long long pairs = 0;
+  for (int i = blockIdx.x * blockDim.x + threadIdx.x; i < count; i += blockDim.x * gridDim.x) {
+    pairs += static_cast<unsigned long long>(neighbours[i]);
+    if (!maxima) continue;
+    if (i >= boundary_count) accel2 = keep_max(accel2, ax[i] * ax[i] + az[i] * az[i]);
+    rho = keep_max(rho, density[i]);
+    rate = keep_max(rate, viscous_rate[i]);
+  }
+  for (int offset = 16; offset > 0; offset /= 2) {
+    pairs += __shfl_down_sync(0xffffffffu, pairs, offset);
+    accel2 = keep_max(accel2, __shfl_down_sync(0xffffffffu, accel2, offset));
+    rho = keep_max(rho, __shfl_down_sync(0xffffffffu, rho, offset));
+    rate = keep_max(rate, __shfl_down_sync(0xffffffffu, rate, offset));
+  }
+  if ((threadIdx.x & 31) != 0) return;
+  atomicAdd(&out->pairs, pairs);
+  if (!maxima) return;
+  atomic_max_non_negative(&out->max_acceleration2, accel2);
+  atomic_max_non_negative(&out->max_density, rho);
+  atomic_max_non_negative(&out->max_viscous_rate, rate);
+}
+
+struct StateView {
+  position_t *x, *z;
+  real *vx, *vz, *density;
+};
+struct ConstStateView {
+  const position_t *x, *z;
+  const real *vx, *vz, *density;
+};
+
+__global__ void predictor_kernel(int boundary_count, int count, bool integrate_boundary, real rho0, real dt,
+                                 ConstStateView n, const real* ax, const real* az, const real* drho,
+                                 StateView out) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  if (i < boundary_count) {
+    if (integrate_boundary)
+      out.density[i] = clamp_boundary_density(n.density[i] + real(0.5 * dt) * drho[i], rho0);
+    return;
+  }
+  const ParticleState s =
+      symplectic_predict_fluid({n.x[i], n.z[i], n.vx[i], n.vz[i], n.density[i]}, ax[i], az[i], drho[i], dt);
+  out.x[i] = s.x;
+  out.z[i] = s.z;
+  out.vx[i] = s.vx;
+  out.vz[i] = s.vz;
+  out.density[i] = s.density;
+}
+
+__global__ void corrector_kernel(int boundary_count, int count, bool integrate_boundary, real rho0, real dt,
+                                 ConstStateView n, const real* ax, const real* az, const real* drho,
+                                 StateView out) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  if (i < boundary_count) {
+    if (integrate_boundary)
+      out.density[i] = clamp_boundary_density(
+          symplectic_correct_density(n.density[i], out.density[i], drho[i], dt), rho0);
+    return;
+  }
+  const ParticleState s = symplectic_correct_fluid({n.x[i], n.z[i], n.vx[i], n.vz[i], n.density[i]},
+                                                   out.density[i], ax[i], az[i], drho[i], dt);
+  out.x[i] = s.x;
+  out.z[i] = s.z;
+  out.vx[i] = s.vx;
+  out.vz[i] = s.vz;
+  out.density[i] = s.density;
+}
+
+__global__ void damping_kernel(int boundary_count, int count, const DampingZone* zones, int zone_count,
+                               double dt, const position_t* x, real* vx, real* vz) {
+  const int i = boundary_count + blockIdx.x * blockDim.x + threadIdx.x;
+  if (i >= count) return;
+  for (int k = 0; k < zone_count; ++k) {
+    const double factor = damping_factor(zones[k].start, zones[k].end, zones[k].rate, x[i], dt);
+    vx[i] *= real(factor);
+    vz[i] *= real(factor);
+  }
+}
+
+struct IsFluid {
+  int boundary_count;
+  __host__ __device__ bool operator()(int i) const { return i >= boundary_count; }
+};
+
+// ---------------------------------------------------------------------------
+
+class CudaStepper final : public DeviceStepper {
+ public:
+  CudaStepper(const Scene& scene, const ParticleArrays& particles, const CellGridView& grid,
+              double smoothing_length, double mass, std::string device)
+      : physics_(scene.physics),
+        sound_speed_(scene.sound_speed),
+        smoothing_length_(smoothing_length),
+        mass_(mass),
+        count_(static_cast<int>(particles.size())),
+        boundary_count_(scene.boundary_count),
+        loss_{scene.x_min, scene.x_max, scene.z_min, scene.z_max, scene.physics.reference_density},
+        device_(std::move(device)) {
+    for (const Body& b : scene.bodies)
+      if (b.motion) moving_.emplace_back(b.begin, b.end);
+    // The grid of the Solver's own CellList (origin, cell size, counts); the
+    // cell starts and the sorted indices are the device's.
+    grid_ = grid;
+    grid_.cell_start = nullptr;
+    grid_.sorted = nullptr;
+    cell_count_ = grid_.nx * grid_.nz;
+    while ((1 << cell_bits_) < cell_count_) ++cell_bits_;
+
+    const std::size_t n = count_;
+    state_.resize(n);
+    saved_.resize(n);
+    pressure_.resize(n);
+    ax_.resize(n);
+    az_.resize(n);
+    drho_.resize(n);
+    viscous_rate_.resize(n);
+    neighbours_.resize(n);
+    keep_.resize(n);
+    cell_.resize(n);
+    cell_sorted_.resize(n);
+    index_.resize(n);
+    sorted_.resize(n);
+    fluid_order_.resize(n);
+    cell_start_.resize(cell_count_ + 1);
+    cell_histogram_.resize(cell_count_ + 1);
+    selected_.resize(1);
+    zones_.resize(scene.damping.size());
+    upload(zones_.data(), scene.damping.data(), scene.damping.size());
+    zone_count_ = static_cast<int>(scene.damping.size());
+    if (physics_.boundary == BoundaryType::kModifiedDynamic) {
+      ghost_dx_.resize(boundary_count_);
+      ghost_dz_.resize(boundary_count_);
+      upload(ghost_dx_.data(), scene.ghost_dx.data(), boundary_count_);
+      upload(ghost_dz_.data(), scene.ghost_dz.data(), boundary_count_);
+    }
+    reductions_device_.resize(1);
+    check(cudaMallocHost(&reductions_host_, sizeof(StepReductions)), "cudaMallocHost");
+    upload(state_.x.data(), particles.x.data(), n);
+    upload(state_.z.data(), particles.z.data(), n);
+    upload(state_.vx.data(), particles.vx.data(), n);
+    upload(state_.vz.data(), particles.vz.data(), n);
+    upload(state_.density.data(), particles.density.data(), n);
+    upload(pressure_.data(), particles.pressure.data(), n);
+  }
+
+  ~CudaStepper() override {
+    if (reductions_host_) cudaFreeHost(reductions_host_);
+  }
+
+  std::string describe() const override { return "cuda: " + device_; }
+
+  void download(ParticleArrays& host) override {
+    if (host.size() != std::size_t(count_)) throw std::logic_error("CUDA backend: host mirror of the wrong size");
+    hycoast::sph::download(host.x.data(), state_.x.data(), count_);
+    hycoast::sph::download(host.z.data(), state_.z.data(), count_);
+    hycoast::sph::download(host.vx.data(), state_.vx.data(), count_);
+    hycoast::sph::download(host.vz.data(), state_.vz.data(), count_);
+    hycoast::sph::download(host.density.data(), state_.density.data(), count_);
+    hycoast::sph::download(host.pressure.data(), pressure_.data(), count_);
+  }
+
+  DeviceStepReport step(double time, double max_dt, std::int64_t step_index,
+                        const std::function<void(double)>& move_bodies, const ParticleArrays& host) override {
+    DeviceStepReport report;
+    report.removed = remove_lost_fluid(time);
+    const int interval = std::max(1, physics_.reorder_interval);
+    if (step_index % interval == 0) reorder_fluid();
+    const int n = count_, nb = boundary_count_;
+    const real rho0 = real(physics_.reference_density);
+    const TaitEquationOfState eos = TaitEquationOfState::make(rho0, real(sound_speed_));
+    const bool integrate_boundary = physics_.boundary == BoundaryType::kDynamic;
+
+    // Stage 1: derivatives at t^n and the time step (Monaghan & Kos 1999).
+    interact();
+    const StepReductions r1 = reduce(true);
+    const double dt = std::min(
+        double(monaghan_kos_time_step(real(physics_.cfl), real(smoothing_length_),
+                                      std::sqrt(as_double(r1.max_acceleration2)),
+                                      eos.local_sound_speed(real(as_double(r1.max_density))),
+                                      real(as_double(r1.max_viscous_rate)))),
+        max_dt);
+    if (!std::isfinite(dt) || dt <= 1e-12 * smoothing_length_ / sound_speed_) {
+      std::ostringstream m;
+      m << "time step collapsed to " << dt << " s at t = " << time << " s (step " << step_index
+        << "): the flow became unstable";
+      throw NumericalError(m.str());
+    }
+
+    // Predictor.
+    copy_on_device(saved_.x.data(), state_.x.data(), n);
+    copy_on_device(saved_.z.data(), state_.z.data(), n);
+    copy_on_device(saved_.vx.data(), state_.vx.data(), n);
+    copy_on_device(saved_.vz.data(), state_.vz.data(), n);
+    copy_on_device(saved_.density.data(), state_.density.data(), n);
+    predictor_kernel<<<blocks_for(n), kBlock>>>(nb, n, integrate_boundary, rho0, real(dt), saved_view(),
+                                                ax_.data(), az_.data(), drho_.data(), state_view());
+    check(cudaGetLastError(), "predictor");
+    move_and_upload(time + 0.5 * dt, move_bodies, host);
+
+    // Stage 2: derivatives at t^{n+1/2}, corrector.
+    interact();
+    corrector_kernel<<<blocks_for(n), kBlock>>>(nb, n, integrate_boundary, rho0, real(dt), saved_view(),
+                                                ax_.data(), az_.data(), drho_.data(), state_view());
+    check(cudaGetLastError(), "corrector");
+    const StepReductions r2 = reduce(false);
+    move_and_upload(time + dt, move_bodies, host);
+    if (zone_count_ > 0 && n > nb) {
+      damping_kernel<<<blocks_for(n - nb), kBlock>>>(nb, n, zones_.data(), zone_count_, dt, state_.x.data(),
+                                                     state_.vx.data(), state_.vz.data());
+      check(cudaGetLastError(), "damping");
+    }
+    report.time_step = dt;
+    report.particle_count = count_;
+    report.interactions = double(r1.pairs) + double(r2.pairs);
+    return report;
+  }
+
+ private:
+  static double as_double(unsigned long long bits) {
+    double v;
+    std::memcpy(&v, &bits, sizeof v);
+    return v;
+  }
+  StateView state_view() {
+    return {state_.x.data(), state_.z.data(), state_.vx.data(), state_.vz.data(), state_.density.data()};
+  }
+  ConstStateView saved_view() {
+    return {saved_.x.data(), saved_.z.data(), saved_.vx.data(), saved_.vz.data(), saved_.density.data()};
+  }
+  ParticleView particle_view() {
+    ParticleView v;
+    v.count = count_;
+    v.boundary_count = boundary_count_;
+    v.mass = real(mass_);
+    v.x = state_.x.data();
+    v.z = state_.z.data();
+    v.vx = state_.vx.data();
+    v.vz = state_.vz.data();
+    v.density = state_.density.data();
+    v.pressure = pressure_.data();
+    return v;
+  }
+  CellGridView grid_view() {
+    CellGridView g = grid_;
+    g.cell_start = cell_start_.data();
+    g.sorted = sorted_.data();
+    return g;
+  }
+
+  void* temporary(std::size_t bytes) {
+    temporary_.resize(bytes + 16);  // never empty: a null pointer would mean "query" to cub
+    return temporary_.data();
+  }
+
+  StepReductions reduce(bool maxima) {
+    check(cudaMemsetAsync(reductions_device_.data(), 0, sizeof(StepReductions)), "memset");
+    const int grid = std::max(1, std::min(blocks_for(count_), 4 * multiprocessors()));
+    reduce_kernel<<<grid, kBlock>>>(boundary_count_, count_, maxima, ax_.data(), az_.data(),
+                                    state_.density.data(), viscous_rate_.data(), neighbours_.data(),
+                                    reductions_device_.data());
+    check(cudaGetLastError(), "reduction");
+    check(cudaMemcpy(reductions_host_, reductions_device_.data(), sizeof(StepReductions),
+                     cudaMemcpyDeviceToHost),
+          "reduction download");
+    return *reductions_host_;
+  }
+
+  int multiprocessors() {
+    if (multiprocessors_ == 0) {
+      int device = 0;
+      check(cudaGetDevice(&device), "cudaGetDevice");
+      check(cudaDeviceGetAttribute(&multiprocessors_, cudaDevAttrMultiProcessorCount, device), "attribute");
+    }
+    return multiprocessors_;
+  }
+
+  // Stable compaction of the fluid that left the domain (as Solver::remove_lost_fluid).
+  std::int64_t remove_lost_fluid(double time) {
+    const int n = count_;
+    check(cudaMemsetAsync(reductions_device_.data(), 0, sizeof(StepReductions)), "memset");
+    count_lost_kernel<<<blocks_for(n), kBlock>>>(loss_, boundary_count_, n, state_.x.data(), state_.z.data(),
+                                                 state_.vx.data(), state_.vz.data(), state_.density.data(),
+                                                 keep_.data(), reductions_device_.data());
+    check(cudaGetLastError(), "lost fluid");
+    check(cudaMemcpy(reductions_host_, reductions_device_.data(), sizeof(StepReductions),
+                     cudaMemcpyDeviceToHost),
+          "lost count");
+    const int lost = static_cast<int>(reductions_host_->lost);
+    if (lost == 0) return 0;
+    compact(state_.x.data(), saved_.x.data(), n);
+    compact(state_.z.data(), saved_.z.data(), n);
+    compact(state_.vx.data(), saved_.vx.data(), n);
+    compact(state_.vz.data(), saved_.vz.data(), n);
+    compact(state_.density.data(), saved_.density.data(), n);
+    state_.swap(saved_);
+    count_ = n - lost;
+    if (count_ == boundary_count_) {
+      throw NumericalError("every fluid particle left the domain or became non-finite at t = " +
+                           std::to_string(time) + " s");
+    }
+    return lost;
+  }
+
+  template <class T>
+  void compact(const T* in, T* out, int n) {
+    std::size_t bytes = 0;
+    check(cub::DeviceSelect::Flagged(nullptr, bytes, in, keep_.data(), out, selected_.data(), n), "select");
+    check(cub::DeviceSelect::Flagged(temporary(bytes), bytes, in, keep_.data(), out, selected_.data(), n),
+          "select");
+  }
+
+  // The cell list of the current positions (as CellList::build: stable in
+  // particle order within a cell).
+  void build_cells() {
+    const int n = count_;
+    check(cudaMemsetAsync(cell_histogram_.data(), 0, (cell_count_ + 1) * sizeof(int)), "memset");
+    cell_of_kernel<<<blocks_for(n), kBlock>>>(grid_, n, state_.x.data(), state_.z.data(), cell_.data(),
+                                              index_.data(), cell_histogram_.data());
+    check(cudaGetLastError(), "cell index");
+    std::size_t bytes = 0;
+    check(cub::DeviceRadixSort::SortPairs(nullptr, bytes, cell_.data(), cell_sorted_.data(), index_.data(),
+                                          sorted_.data(), n, 0, cell_bits_),
+          "sort");
+    check(cub::DeviceRadixSort::SortPairs(temporary(bytes), bytes, cell_.data(), cell_sorted_.data(),
+                                          index_.data(), sorted_.data(), n, 0, cell_bits_),
+          "sort");
+    bytes = 0;
+    check(cub::DeviceScan::ExclusiveSum(nullptr, bytes, cell_histogram_.data(), cell_start_.data(),
+                                        cell_count_ + 1),
+          "scan");
+    check(cub::DeviceScan::ExclusiveSum(temporary(bytes), bytes, cell_histogram_.data(), cell_start_.data(),
+                                        cell_count_ + 1),
+          "scan");
+  }
+
+  // Fluid renumbered in cell order, boundary order kept (as Solver::reorder_fluid).
+  void reorder_fluid() {
+    build_cells();
+    const int n = count_, nb = boundary_count_;
+    std::size_t bytes = 0;
+    check(cub::DeviceSelect::If(nullptr, bytes, sorted_.data(), fluid_order_.data(), selected_.data(), n,
+                                IsFluid{nb}),
+          "select");
+    check(cub::DeviceSelect::If(temporary(bytes), bytes, sorted_.data(), fluid_order_.data(), selected_.data(),
+                                n, IsFluid{nb}),
+          "select");
+    gather_kernel<<<blocks_for(n), kBlock>>>(nb, n, fluid_order_.data(), state_.x.data(), state_.z.data(),
+                                             state_.vx.data(), state_.vz.data(), state_.density.data(),
+                                             saved_.x.data(), saved_.z.data(), saved_.vx.data(),
+                                             saved_.vz.data(), saved_.density.data());
+    check(cudaGetLastError(), "reorder");
+    state_.swap(saved_);
+  }
+
+  // Cell list, mDBC boundary densities and pressures of the current positions,
+  // then the derivatives (as Solver::refresh + Solver::interact).
+  void interact() {
+    build_cells();
+    const int n = count_;
+    const ParticleView p = particle_view();
+    const CellGridView g = grid_view();
+    if (physics_.boundary == BoundaryType::kModifiedDynamic && boundary_count_ > 0) {
+      const real rho0 = real(physics_.reference_density);
+      with_kernel(physics_, smoothing_length_, [&](const auto& kernel) {
+        modified_dbc_kernel<<<blocks_for(boundary_count_), kBlock>>>(kernel, p, g, ghost_dx_.data(),
+                                                                      ghost_dz_.data(), rho0,
+                                                                      state_.density.data());
+      });
+      check(cudaGetLastError(), "mDBC");
+    }
+    pressure_kernel<<<blocks_for(n), kBlock>>>(
+        TaitEquationOfState::make(real(physics_.reference_density), real(sound_speed_)), n,
+        state_.density.data(), pressure_.data());
+    check(cudaGetLastError(), "pressure");
+    const DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
+    with_interaction(physics_, smoothing_length_, sound_speed_, [&](const auto& interaction) {
+      interaction_kernel<<<blocks_for(n), kBlock>>>(interaction, p, g, d);
+    });
+    check(cudaGetLastError(), "interaction");
+  }
+
+  void move_and_upload(double t, const std::function<void(double)>& move_bodies, const ParticleArrays& host) {
+    if (moving_.empty()) return;
+    move_bodies(t);
+    for (const auto& [begin, end] : moving_) {
+      const std::size_t count = end - begin;
+      upload(state_.x.data() + begin, host.x.data() + begin, count);
+      upload(state_.z.data() + begin, host.z.data() + begin, count);
+      upload(state_.vx.data() + begin, host.vx.data() + begin, count);
+      upload(state_.vz.data() + begin, host.vz.data() + begin, count);
+    }
+  }
+
+  PhysicsOptions physics_;
+  double sound_speed_, smoothing_length_, mass_;
+  int count_, boundary_count_;
+  LossCriteria loss_;
+  std::string device_;
+  std::vector<std::pair<int, int>> moving_;
+  CellGridView grid_;
+  int cell_count_ = 0, cell_bits_ = 1;
+  int multiprocessors_ = 0;
+  int zone_count_ = 0;
+
+  StateArrays state_, saved_;
+  DeviceArray<real> pressure_, ax_, az_, drho_, viscous_rate_;
+  DeviceArray<int> neighbours_, keep_, cell_, cell_sorted_, index_, sorted_, fluid_order_, cell_start_,
+      cell_histogram_, selected_;
+  DeviceArray<double> ghost_dx_, ghost_dz_;
+  DeviceArray<DampingZone> zones_;
+  DeviceArray<unsigned char> temporary_;
+  DeviceArray<StepReductions> reductions_device_;
+  StepReductions* reductions_host_ = nullptr;
+};
+
+}  // namespace
+
+bool cuda_device_available(std::string& description) {
+  int devices = 0;
+  const cudaError_t status = cudaGetDeviceCount(&devices);
+  if (status != cudaSuccess || devices == 0) {
+    description = status != cudaSuccess ? std::string("no usable CUDA device: ") + cudaGetErrorString(status)
+                                        : std::string("no CUDA device");
+    return false;
+  }
+  int device = 0;
+  cudaDeviceProp properties;
+  if (cudaGetDevice(&device) != cudaSuccess || cudaGetDeviceProperties(&properties, device) != cudaSuccess) {
+    description = "no usable CUDA device";
+    return false;
+  }
+  std::ostringstream s;
+  s << properties.name << ", " << properties.multiProcessorCount << " SMs, "
+    << properties.totalGlobalMem / (1024 * 1024) << " MiB";
+  description = s.str();
+  return true;
+}
+
+std::unique_ptr<DeviceStepper> make_cuda_stepper(const Scene& scene, const ParticleArrays& particles,
+                                                 const CellGridView& grid, double smoothing_length,
+                                                 double particle_mass) {
+  std::string device;
+  if (!cuda_device_available(device))
+    throw InputError(input_message("backend", "cuda", "a usable CUDA device (" + device + ")"));
+  return std::make_unique<CudaStepper>(scene, particles, grid, smoothing_length, particle_mass, device);
+}
+
+}  // namespace hycoast::sph
