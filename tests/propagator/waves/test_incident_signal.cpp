@@ -251,6 +251,12 @@ TEST(SpectralWave, BadRangesNameTheKey) {
     EXPECT_NE(std::string(e.what()).find("wave.gama"), std::string::npos) << e.what();
   }
   try {
+    signal_from("[wave]\nhm0 = 0.1\ntp = 2.0\n", 1.0);
+    FAIL();
+  } catch (const hycoast::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("wave.type: missing"), std::string::npos) << e.what();
+  }
+  try {
     signal_from("[wave]\ntype = \"cnoidal\"\n", 1.0);
     FAIL();
   } catch (const hycoast::InputError& e) {

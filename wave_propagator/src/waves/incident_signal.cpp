@@ -401,8 +401,13 @@ double linear_wavenumber(double omega, double depth, double gravity) {
 
 std::unique_ptr<IncidentSignal> make_incident_signal(const CaseTable& wave, double depth,
                                                      double gravity) {
-  const std::string type = wave.choice(
-      "type", "regular", {"regular", "stokes2", "jonswap", "pierson_moskowitz", "file", "solitary"});
+  const std::vector<std::string> types{"regular", "stokes2", "jonswap", "pierson_moskowitz", "file", "solitary"};
+  if (!wave.has("type")) {
+    std::string list;
+    for (const auto& t : types) list += (list.empty() ? "\"" : ", \"") + t + "\"";
+    wave.fail("type", "missing: expected one of " + list);
+  }
+  const std::string type = wave.choice("type", "", types);
   if (type == "regular" || type == "stokes2") {
     const double height = wave.required_number("height", Range::positive());
     if (height >= 0.8 * depth) wave.fail("height", "expected a wave height below 0.8 depth (" + format(0.8 * depth) + " m), got " + format(height));

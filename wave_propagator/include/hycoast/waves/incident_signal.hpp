@@ -5,7 +5,7 @@
 // velocity of the theory behind it, so that the propagator's weakly reflective
 // boundary and its layer velocities share one definition of the incoming waves.
 //
-// Kinds (the `type` key of the case file's [wave] table):
+// Kinds (the `type` key of the case file's [wave] table, required):
 //   "regular"           linear (Airy) wave: height, period, [phase]
 //   "stokes2"           second-order Stokes wave (Dean & Dalrymple 1991, ch. 11):
 //                       height, period, [phase]
