@@ -6,3 +6,7 @@ endif()
 hycoast_add_gtest(test_propagator_theory LABELS propagator
   SOURCES test_dispersion.cpp test_conservation.cpp
   LIBRARIES hycoast_propagator TIMEOUT 120)
+
+hycoast_add_gtest(test_propagator_validation LABELS propagator validation
+  SOURCES test_validation.cpp
+  LIBRARIES hycoast_propagator TIMEOUT 180)

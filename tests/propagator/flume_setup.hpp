@@ -1,7 +1,13 @@
 // Small helpers shared by the propagator tests: flume set-ups and runs.
 #pragma once
 
+#include <cmath>
 #include <functional>
+#include <string>
+#include <vector>
+
+#include "hycoast/case_file.hpp"
+#include "hycoast/waves/incident_signal.hpp"
 
 #include "hycoast/propagator/model_setup.hpp"
 #include "hycoast/propagator/solver.hpp"
@@ -30,6 +36,31 @@ inline void run_until(Solver& solver, double end, const std::function<void(const
     solver.step(end - solver.time());
     observe(solver);
   }
+}
+
+// The solitary wave of the incident-signal library (Boussinesq form, Goring
+// 1978), laid out in space with its crest at x_crest: eta(x) = eta_b(t0 - (x - x_crest)/c).
+inline void set_solitary(Solver& solver, double height, double depth, double x_crest,
+                         double gravity = 9.81) {
+  const auto file = CaseFile::from_string("type = \"solitary\"\nheight = " + std::to_string(height) +
+                                                       "\nt0 = 1000.0\n",
+                                                   "solitary.toml");
+  const auto signal = waves::make_incident_signal(file->root(), depth, gravity);
+  const double c = std::sqrt(gravity * (depth + height));
+  const int N = solver.cell_count(), K = solver.layer_count();
+  std::vector<double> eta(N), u((N + 1) * K), w(N * (K + 1));
+  for (int i = 0; i < N; ++i) eta[i] = signal->elevation(1000.0 - (solver.cell_x(i) - x_crest) / c);
+  for (int j = 0; j <= N; ++j) {
+    const double uj = j == 0 || j == N ? 0.0 : signal->depth_averaged_velocity(1000.0 - (solver.face_x(j) - x_crest) / c);
+    for (int k = 0; k < K; ++k) u[j * K + k] = uj;
+  }
+  // w from continuity of the depth-uniform u: w(z) = -(z + d) du/dx.
+  for (int i = 0; i < N; ++i) {
+    const double divergence = (u[(i + 1) * K] - u[i * K]) / solver.cell_size();
+    const double h = depth + eta[i];
+    for (int k = 0; k <= K; ++k) w[i * (K + 1) + k] = -solver.interface_sigma(k) * h * divergence;
+  }
+  solver.set_state(eta, u, w);
 }
 
 }  // namespace hycoast::propagator::testing

@@ -1,1 +1,117 @@
+// Conservation, balance and bore propagation (issue 3 acceptance):
+//  - a solitary wave (A/d = 0.1) on a flat bed keeps its amplitude within 2%
+//    over 50 depths, and the closed basin conserves volume to round-off;
+//  - still water over a beach with a dry part stays still (well-balanced);
+//  - a dam break on a dry bed (hydrostatic, 1 layer) runs at Ritter's
+//    front speed 2 sqrt(g h0).
 #include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "flume_setup.hpp"
+
+namespace hp = hycoast::propagator;
+
+namespace {
+
+constexpr double kGravity = 9.81;
+
+// Volume with compensated (Kahan) summation so that the check sees the scheme's
+// round-off, not the summation's.
+double exact_volume(const hp::Solver& s) {
+  double sum = 0.0, carry = 0.0;
+  for (int i = 0; i < s.cell_count(); ++i) {
+    const double y = s.depth(i) * s.cell_size() - carry;
+    const double t = sum + y;
+    carry = (t - sum) - y;
+    sum = t;
+  }
+  return sum;
+}
+
+TEST(SolitaryWave, AmplitudeKeptOverFiftyDepthsAndVolumeConserved) {
+  const double depth = 1.0, height = 0.1 * depth;
+  hp::Solver solver(hp::testing::flat_basin(80.0 * depth, depth, 0.1 * depth, 2), nullptr);
+  hp::testing::set_solitary(solver, height, depth, 10.0 * depth);
+  const double volume0 = exact_volume(solver);
+  const double c = std::sqrt(kGravity * (depth + height));
+  double worst_volume = 0.0;
+  hp::testing::run_until(solver, 50.0 * depth / c, [&](const hp::Solver& s) {
+    worst_volume = std::max(worst_volume, std::abs(exact_volume(s) / volume0 - 1.0));
+  });
+  double crest = -1.0, crest_x = 0.0;
+  for (int i = 0; i < solver.cell_count(); ++i) {
+    if (solver.eta(i) > crest) {
+      crest = solver.eta(i);
+      crest_x = solver.cell_x(i);
+    }
+  }
+  std::printf("solitary: crest %.5f m (A = %.3f m, %+.2f%%) at x = %.2f m (expected %.2f), volume error %.2e\n",
+              crest, height, 100.0 * (crest / height - 1.0), crest_x, 60.0 * depth, worst_volume);
+  EXPECT_NEAR(crest / height, 1.0, 0.02);
+  EXPECT_NEAR(crest_x, 60.0 * depth, 1.0 * depth);  // travelled 50 d at c = sqrt(g (d + A))
+  EXPECT_LT(worst_volume, 1e-12);
+}
+
+// A flat part then a 1:10 beach that rises out of the water, with every effect
+// a beach run uses switched on: nothing may move.
+TEST(WellBalanced, StillWaterOverBeachWithDryPartStaysStill) {
+  hp::ModelSetup setup = hp::testing::flat_basin(20.0, 1.0, 0.1, 4);
+  setup.bathymetry.x = {0.0, 10.0, 20.0};
+  setup.bathymetry.z = {-1.0, -1.0, 0.5};
+  setup.physics.wetting_drying = true;
+  setup.physics.breaking = true;
+  setup.physics.friction = hp::FrictionLaw::manning;
+  setup.physics.viscosity = hp::ViscosityModel::smagorinsky;
+  setup.wave_boundary = hp::WaveBoundary::weakly_reflective;  // with no incoming waves
+  hp::Solver solver(setup, nullptr);
+  int dry = 0;
+  for (int i = 0; i < solver.cell_count(); ++i) dry += solver.depth(i) <= 0.0;
+  ASSERT_GT(dry, 10);
+  double max_u = 0.0, max_eta = 0.0;
+  hp::testing::run_until(solver, 60.0, [&](const hp::Solver& s) {
+    for (int j = 0; j <= s.cell_count(); ++j) {
+      for (int k = 0; k < s.layer_count(); ++k) max_u = std::max(max_u, std::abs(s.u(j, k)));
+    }
+    for (int i = 0; i < s.cell_count(); ++i) {
+      if (s.depth(i) > 0.0) max_eta = std::max(max_eta, std::abs(s.eta(i)));
+    }
+  });
+  std::printf("well-balanced: max |u| = %.3e m/s, max |eta| (wet) = %.3e m over %ld steps\n", max_u, max_eta,
+              solver.step_count());
+  EXPECT_LT(max_u, 1e-10);
+  EXPECT_LT(max_eta, 1e-10);
+}
+
+TEST(DamBreak, DryBedFrontRunsAtRitterSpeed) {
+  const double h0 = 1.0, dam = 50.0;
+  hp::ModelSetup setup = hp::testing::flat_basin(100.0, h0, 0.025, 1, /*nonhydrostatic=*/false);
+  setup.physics.wetting_drying = true;
+  hp::Solver solver(setup, nullptr);
+  std::vector<double> eta(solver.cell_count());
+  for (int i = 0; i < solver.cell_count(); ++i) eta[i] = solver.cell_x(i) < dam ? 0.0 : -h0;
+  solver.set_state(eta, {}, {});
+  // The front: the last cell deeper than 1e-4 h0. In Ritter's solution the
+  // depth h/h0 = (2 - x/(c0 t))^2 / 9 is self-similar, so this contour moves at
+  // c0 (2 - 3 sqrt(1e-4)) = 0.985 * 2 c0; the speed between two times after the
+  // start-up removes the offset of the smeared start.
+  auto front = [&](const hp::Solver& s) {
+    double x = dam;
+    for (int i = 0; i < s.cell_count(); ++i) {
+      if (s.depth(i) > 1e-4 * h0) x = s.cell_x(i);
+    }
+    return x;
+  };
+  hp::testing::run_until(solver, 2.0, [](const hp::Solver&) {});
+  const double x1 = front(solver), t1 = solver.time();
+  hp::testing::run_until(solver, 6.0, [](const hp::Solver&) {});
+  const double x2 = front(solver), t2 = solver.time();
+  const double speed = (x2 - x1) / (t2 - t1);
+  const double ritter = 2.0 * std::sqrt(kGravity * h0);
+  std::printf("dam break: front speed %.3f m/s, Ritter 2 sqrt(g h0) = %.3f m/s (%+.2f%%)\n", speed, ritter,
+              100.0 * (speed / ritter - 1.0));
+  EXPECT_NEAR(speed / ritter, 1.0, 0.05);
+}
+
+}  // namespace

@@ -125,6 +125,8 @@ Solver::Solver(const ModelSetup& setup, const waves::IncidentSignal* signal)
   eta_old_ = eta_;
   depth_.assign(N, 0.0);
   face_depth_.assign(N + 1, 0.0);
+  previous_face_depth_.assign(N + 1, 0.0);
+  opened_face_.assign(K, 0.0);
   u_.assign((N + 1) * K, 0.0);
   u_new_ = u_;
   layer_flux_ = u_;
@@ -161,6 +163,7 @@ Solver::Solver(const ModelSetup& setup, const waves::IncidentSignal* signal)
     Dispatch::pressure_for(*this, std::make_integer_sequence<int, kMaxFixedLayers>{});
   }
   update_depths();
+  update_face_depths();
 }
 
 Solver::~Solver() = default;
@@ -177,6 +180,7 @@ void Solver::set_state(const std::vector<double>& eta, const std::vector<double>
   if (u.empty()) std::fill(u_.begin(), u_.end(), 0.0); else u_ = u;
   if (w.empty()) std::fill(w_.begin(), w_.end(), 0.0); else w_ = w;
   update_depths();
+  update_face_depths();
 }
 
 double Solver::depth(int i) const { return std::max(eta_[i] - bed_[i], 0.0); }
@@ -208,6 +212,15 @@ std::string Solver::active_effects() const {
   std::string text;
   for (const auto& s : on) text += (text.empty() ? "" : ", ") + s;
   return text;
+}
+
+void Solver::update_face_depths() {
+  const int N = cells_;
+  face_depth_[0] = setup_.wave_boundary == WaveBoundary::weakly_reflective ? depth_[0] : 0.0;
+  face_depth_[N] = 0.0;
+  for (int j = 1; j < N; ++j) {
+    face_depth_[j] = upwind_face_depth(eta_[j - 1], eta_[j], bed_[j - 1], bed_[j], face_mean_velocity(j));
+  }
 }
 
 void Solver::update_depths() {
@@ -265,11 +278,8 @@ void Solver::predict_momentum(double dt) {
   const double dry = p.dry_depth;
 
   // 1. Face depths upwinded from eta^n (SD03), layer fluxes f_k h_face u_k.
-  face_depth_[0] = setup_.wave_boundary == WaveBoundary::weakly_reflective ? depth_[0] : 0.0;
-  face_depth_[N] = 0.0;
-  for (int j = 1; j < N; ++j) {
-    face_depth_[j] = upwind_face_depth(eta_[j - 1], eta_[j], bed_[j - 1], bed_[j], face_mean_velocity(j));
-  }
+  previous_face_depth_.swap(face_depth_);
+  update_face_depths();
   for (int j = 0; j <= N; ++j) {
     for (int k = 0; k < K; ++k) layer_flux_[j * K + k] = fraction_[k] * face_depth_[j] * u_[j * K + k];
   }
@@ -308,18 +318,35 @@ void Solver::predict_momentum(double dt) {
       continue;
     }
     const double* uo = &u_[j * K];
+    // A face that opens this step (a front running onto a dry cell) holds the
+    // water arriving from upstream: it starts from the upstream face's
+    // velocities, not from the rest of the dry face.
+    if (previous_face_depth_[j] <= dry) {
+      const int from = eta_[j - 1] >= eta_[j] ? j - 1 : j + 1;
+      std::copy(&u_[from * K], &u_[from * K] + K, opened_face_.begin());
+      uo = opened_face_.data();
+    }
     const double mean_depth = 0.5 * (depth_[j - 1] + depth_[j]);
     const double surface_gradient = g * (eta_[j] - eta_[j - 1]) * inv_dx;
     for (int k = 0; k < K; ++k) {
       double acceleration = surface_gradient;
+      double advected = uo[k];
       const double thickness = fraction_[k] * mean_depth;
       if (thickness > dry) {
-        // Momentum-conservative horizontal advection (SD03 eq. 16):
-        // (1/h)[d(q-bar u*)/dx - u d(q-bar)/dx]
+        // Momentum-conservative horizontal advection (SD03 eq. 16), in its
+        // flux form h^{n+1} u^{n+1} = h^n u^n - dt d(q-bar u*)/dx: with the
+        // layer thickness at the face after the step, h^{n+1} = h^n - dt
+        // d(q-bar)/dx, in the denominator, the new velocity is a weighted mean
+        // of the old one and the velocities carried in, so a front running onto
+        // a dry bed never overshoots what flows into it.
         const int r = j * K + k, l = (j - 1) * K + k;
-        acceleration += (centre_momentum_[r] - centre_momentum_[l] -
-                         uo[k] * (centre_flux_[r] - centre_flux_[l])) *
-                        inv_dx / thickness;
+        const double thickness_new = thickness - dt * (centre_flux_[r] - centre_flux_[l]) * inv_dx;
+        if (thickness_new > dry) {
+          advected = uo[k] - dt *
+                                 (centre_momentum_[r] - centre_momentum_[l] -
+                                  uo[k] * (centre_flux_[r] - centre_flux_[l])) *
+                                 inv_dx / thickness_new;
+        }
         if (K > 1) {
           // Vertical advection through the interfaces, upwinded:
           // (1/h_k)[omega_{k+1}(u_{k+1/2} - u_k) - omega_k (u_{k-1/2} - u_k)]
@@ -343,7 +370,7 @@ void Solver::predict_momentum(double dt) {
         acceleration -= (depth_[j] * nu_right * right_gradient - depth_[j - 1] * nu_left * left_gradient) *
                         inv_dx / mean_depth;
       }
-      un[k] = uo[k] - dt * acceleration;
+      un[k] = advected - dt * acceleration;
     }
     if constexpr (E::friction) {
       double mean = 0.0;

@@ -94,6 +94,7 @@ class Solver {
   void update_breaking(double dt);
   double choose_time_step(double max_step);
   void update_depths();
+  void update_face_depths();  // face_depth_ from eta (SD03 upwinding)
   double interface_z(int cell, int interface) const {
     return bed_[cell] + depth_[cell] * sigma_hat_[interface];
   }
@@ -108,7 +109,7 @@ class Solver {
   std::vector<double> fraction_, sigma_hat_, sigma_centre_;
   std::vector<double> bed_;       // [cell] z of the bed
   std::vector<double> eta_, eta_old_, depth_;  // [cell]
-  std::vector<double> face_depth_;             // [face] upwinded h
+  std::vector<double> face_depth_, previous_face_depth_;  // [face] upwinded h (this, last step)
   std::vector<double> u_;         // [face][layer]
   std::vector<double> w_, q_;     // [cell][interface]
   std::vector<double> omega_;     // [cell][interface] relative vertical velocity (advection)
@@ -116,6 +117,7 @@ class Solver {
   std::vector<double> sponge_rate_cell_, sponge_rate_face_;  // sigma(x), 0 outside the sponge
   // scratch of one step
   std::vector<double> u_new_;                 // [face][layer]
+  std::vector<double> opened_face_;           // [layer] start of a face that opens
   std::vector<double> layer_flux_;            // [face][layer] f_k h_face u
   std::vector<double> centre_flux_, centre_momentum_;  // [cell][layer] SD03 q-bar, q-bar u*
   std::vector<double> interface_slope_;       // [face][interface] dz/dx of the interfaces
