@@ -11,12 +11,11 @@
 
 #include "fft_length.hpp"
 #include "hycoast/waves/incident_signal.hpp"
+#include "hycoast/waves/linear_theory.hpp"
 
 namespace hycoast::waves {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void check_series(const TimeSeries& s, const char* what) {
   if (s.time.size() != s.value.size()) {

@@ -22,8 +22,6 @@ namespace hycoast::waves {
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 std::string format(double v) {
   std::ostringstream out;
   out.precision(6);
@@ -31,7 +29,7 @@ std::string format(double v) {
   return out.str();
 }
 
-// One linear component: eta = amplitude cos(omega (t - t_ref) + phase).
+// One linear component: eta = amplitude cos(omega t + phase).
 struct Component {
   double amplitude, omega, phase, wavenumber;
 };

@@ -14,6 +14,8 @@
 
 namespace hycoast::waves {
 
+inline constexpr double kPi = 3.14159265358979323846;
+
 // cosh(k (z + d)) / sinh(k d), the linear horizontal-velocity profile per unit
 // amplitude and frequency (Dean & Dalrymple 1991, eq. 4.11 with the dispersion
 // relation), for -d <= z <= 0. Written with exponentials so that deep-water
