@@ -70,6 +70,7 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
                                      "a duration within the motion of body '" + b.name + "' (" +
                                          b.motion->describe() + ") which ends at " +
                                          std::to_string(b.motion->end_time()) + " s"));
+  require_backend(setup.backend, setup.case_path + ": simulation.backend");
   std::filesystem::create_directories(options.output_directory);
 
   const double duration = setup.duration;
@@ -89,7 +90,7 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
   if (setup.snapshot_interval > 0) snapshots = std::make_unique<SnapshotWriter>(options.output_directory, "particles");
 
   const std::string physics_text = setup.scene.physics.describe();
-  Solver solver(std::move(setup.scene));
+  Solver solver(std::move(setup.scene), setup.backend);
   Progress progress("sph_nearshore", 0.0, duration, options.quiet);
 
   // Outputs land on their times: the step is shortened to reach them.
@@ -137,7 +138,7 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
        << summary.wall_time << " s wall, " << summary.steps << " steps ("
        << summary.steps / std::max(summary.wall_time, 1e-9) << " steps/s, "
        << summary.interactions / std::max(summary.wall_time, 1e-9) << " particle interactions/s, "
-       << omp_get_max_threads() << " threads); particles: " << summary.fluid << " fluid ("
+       << solver.backend_description() << "); particles: " << summary.fluid << " fluid ("
        << summary.removed << " removed), " << summary.boundary << " boundary ("
        << summary.moving_boundary << " moving); " << physics_text << bodies;
   summary.line = line.str();

@@ -4,7 +4,10 @@
 #include <cmath>
 #include <sstream>
 
+#include <omp.h>
+
 #include "hycoast/input_error.hpp"
+#include "hycoast/sph/backend_rules.hpp"
 #include "hycoast/sph/equation_of_state.hpp"
 #include "hycoast/sph/symplectic.hpp"
 
@@ -61,7 +64,7 @@ void CellList::build(const position_t* x, const position_t* z, int count) {
 // ---------------------------------------------------------------------------
 // Solver
 
-Solver::Solver(Scene scene) : scene_(std::move(scene)) {
+Solver::Solver(Scene scene, ComputeBackend backend) : scene_(std::move(scene)) {
   p_ = std::move(scene_.particles);
   scene_.particles = ParticleArrays{};
   const PhysicsOptions& ph = scene_.physics;
@@ -75,11 +78,41 @@ Solver::Solver(Scene scene) : scene_(std::move(scene)) {
   viscous_rate_.resize(n);
   neighbours_.resize(n);
   update_bodies(0.0);
+  if (backend == ComputeBackend::kCuda)
+    device_ = make_cuda_stepper(scene_, p_, cells_.view(), smoothing_length_, mass_);
 }
 
 Solver::~Solver() = default;
 
+std::string Solver::backend_description() const {
+  if (device_) return device_->describe();
+  return "cpu: " + std::to_string(omp_get_max_threads()) + " OpenMP threads";
+}
+
+void Solver::sync_host() const {
+  if (!device_ || !host_stale_) return;
+  // The mirror is a cache of the device state: filling it changes no state.
+  device_->download(const_cast<ParticleArrays&>(p_));
+  host_stale_ = false;
+}
+
+// The same step on the device (cuda_solver.cu mirrors step() below, with the
+// same HOST_DEVICE functions; tests/gpu checks that both agree).
+void Solver::step_on_device(double max_dt) {
+  const DeviceStepReport r =
+      device_->step(time_, max_dt, steps_, [this](double t) { update_bodies(t); }, p_);
+  p_.resize(r.particle_count);
+  removed_ += r.removed;
+  interactions_ += r.interactions;
+  time_ += r.time_step;
+  last_dt_ = r.time_step;
+  ++steps_;
+  fresh_ = false;
+  host_stale_ = true;
+}
+
 ParticleView Solver::particle_view() const {
+  sync_host();
   ParticleView v;
   v.count = particle_count();
   v.boundary_count = boundary_count();
@@ -95,6 +128,7 @@ ParticleView Solver::particle_view() const {
 
 void Solver::refresh() {
   if (fresh_) return;
+  sync_host();
   cells_.build(p_.x.data(), p_.z.data(), particle_count());
   compute_pressure();
   fresh_ = true;
@@ -150,12 +184,8 @@ void Solver::remove_lost_fluid() {
   const int nb = boundary_count();
   const double rho0 = scene_.physics.reference_density;
   const Scene& s = scene_;
-  auto lost = [&](int i) {
-    const double x = p_.x[i], z = p_.z[i], rho = p_.density[i];
-    return !(x >= s.x_min && x <= s.x_max && z >= s.z_min && z <= s.z_max &&
-             std::isfinite(double(p_.vx[i])) && std::isfinite(double(p_.vz[i])) &&
-             rho >= 0.7 * rho0 && rho <= 1.3 * rho0);
-  };
+  const LossCriteria criteria{s.x_min, s.x_max, s.z_min, s.z_max, rho0};
+  auto lost = [&](int i) { return criteria.lost(p_.x[i], p_.z[i], p_.vx[i], p_.vz[i], p_.density[i]); };
   int any = 0;
 #pragma omp parallel for schedule(static) reduction(+ : any)
   for (int i = nb; i < n; ++i) any += lost(i) ? 1 : 0;
@@ -203,13 +233,9 @@ void Solver::reorder_fluid() {
 void Solver::apply_damping(double dt) {
   const int n = particle_count();
   for (const DampingZone& zone : scene_.damping) {
-    const double length = zone.end - zone.start;
 #pragma omp parallel for schedule(static)
     for (int i = boundary_count(); i < n; ++i) {
-      const double s = (p_.x[i] - zone.start) / length;
-      if (s <= 0.0) continue;
-      const double s1 = std::min(s, 1.0);
-      const double factor = std::max(0.0, 1.0 - dt * zone.rate * s1 * s1);
+      const double factor = damping_factor(zone.start, zone.end, zone.rate, p_.x[i], dt);
       p_.vx[i] *= real(factor);
       p_.vz[i] *= real(factor);
     }
@@ -217,6 +243,7 @@ void Solver::apply_damping(double dt) {
 }
 
 void Solver::step(double max_dt) {
+  if (device_) return step_on_device(max_dt);
   remove_lost_fluid();
   const int interval = std::max(1, scene_.physics.reorder_interval);
   if (steps_ % interval == 0) reorder_fluid();
@@ -293,6 +320,7 @@ void Solver::step(double max_dt) {
 }
 
 Energy Solver::energy() const {
+  sync_host();
   Energy e;
   const double g = scene_.physics.gravity;
   for (int i = boundary_count(); i < particle_count(); ++i) {

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "hycoast/sph/backend.hpp"
 #include "hycoast/sph/cell_grid.hpp"
 #include "hycoast/sph/particle_view.hpp"
 #include "hycoast/sph/physics_options.hpp"
@@ -79,7 +80,8 @@ struct Energy {
 
 class Solver {
  public:
-  explicit Solver(Scene scene);
+  // backend kCuda keeps the state on the GPU (backend.hpp); InputError if none.
+  explicit Solver(Scene scene, ComputeBackend backend = ComputeBackend::kCpu);
   ~Solver();
   Solver(const Solver&) = delete;
   Solver& operator=(const Solver&) = delete;
@@ -107,7 +109,12 @@ class Solver {
   // Pairs inside the kernel support summed over all interaction passes.
   double interactions() const { return interactions_; }
 
-  const ParticleArrays& particles() const { return p_; }
+  const ParticleArrays& particles() const {
+    sync_host();
+    return p_;
+  }
+  ComputeBackend backend() const { return device_ ? ComputeBackend::kCuda : ComputeBackend::kCpu; }
+  std::string backend_description() const;  // "cpu: N OpenMP threads", "cuda: <device>"
   // Brings the cell list and pressures up to date with the current positions
   // (for gauges and snapshots between steps) and returns the views.
   void refresh();
@@ -118,6 +125,10 @@ class Solver {
   double fluid_mass() const { return mass_ * fluid_count(); }
 
  private:
+  void step_on_device(double max_dt);  // the CUDA backend's step (cuda_solver.cu)
+  // With the CUDA backend p_ mirrors the device state: brought up to date by
+  // whatever reads it on the host (refresh, particles, particle_view, energy).
+  void sync_host() const;
   void remove_lost_fluid();
   void reorder_fluid();
   void update_bodies(double t);
@@ -138,6 +149,8 @@ class Solver {
   double interactions_ = 0;
   bool fresh_ = false;  // cell list and pressures match the positions
   std::vector<double> motion_x_, motion_z_, motion_vx_, motion_vz_;
+  std::unique_ptr<DeviceStepper> device_;  // null: the OpenMP loops
+  mutable bool host_stale_ = false;        // p_ behind the device state
 };
 
 // The instantiation of Interaction for the effects `physics` enables
