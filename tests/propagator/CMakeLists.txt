@@ -10,3 +10,7 @@ hycoast_add_gtest(test_propagator_theory LABELS propagator
 hycoast_add_gtest(test_propagator_validation LABELS propagator validation
   SOURCES test_validation.cpp
   LIBRARIES hycoast_propagator TIMEOUT 180)
+
+hycoast_add_gtest(test_propagator_flume LABELS propagator
+  SOURCES test_flume_runs.cpp
+  LIBRARIES hycoast_propagator TIMEOUT 180)
