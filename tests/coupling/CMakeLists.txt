@@ -1,11 +1,15 @@
 # Tests of the coupling (issue 5): the moving boundary on synthetic boundary
-# data, then the hybrid flat flume against the propagator's full-flume run.
-if(NOT TARGET hycoast_sph)
-  message(STATUS "tests/coupling: waiting for the hycoast_sph library target")
-  return()
-endif()
+# data, then the hybrid flat flume against the propagator's full-flume run
+# (cases/flat_flume; runs both executables, so they must be built).
 hycoast_add_gtest(coupling_moving_boundary_tests
   LABELS coupling
   SOURCES test_moving_boundary.cpp
   LIBRARIES hycoast_sph
   TIMEOUT 60)
+
+hycoast_add_gtest(coupling_flat_flume_tests
+  LABELS coupling
+  SOURCES test_flat_flume.cpp
+  LIBRARIES hycoast_sph hycoast_propagator
+  TIMEOUT 900)
+add_dependencies(coupling_flat_flume_tests wave_propagator sph_nearshore)

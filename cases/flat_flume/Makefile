@@ -1,0 +1,63 @@
+# The flat-flume scene end to end (issue 5): stage one writes the boundary
+# file, stage two reads it, `compare` prints the metrics against the
+# propagator's full-flume reference and writes a figure.
+#   make boundary   wave_propagator: reference gauges + out/boundary.nc
+#   make sph        sph_nearshore driven by out/boundary.nc at DP (default d/10)
+#   make compare    wave_analysis metrics (JSON) + out/compare_dp$(DP).png
+#   make all        the three in order (the top-level `make run` calls this)
+#   make dp-study   the same boundary file drives DP_STUDY spacings (no regeneration)
+# Variables: BUILD (build folder, absolute), PYTHON (Debian's interpreter),
+# DP, DP_STUDY, THREADS.
+BUILD ?= $(abspath ../../build)
+PYTHON ?= /usr/bin/python3
+DP ?= 0.04
+DP_STUDY ?= 0.0666666666667 0.05 0.04
+THREADS ?=
+OUT := out
+PROPAGATOR := $(BUILD)/wave_propagator/wave_propagator
+SPH := $(BUILD)/sph_nearshore/sph_nearshore
+ANALYSIS := $(BUILD)/wave_propagator/wave_analysis
+# SPH time 0 is the boundary file's t = 3 s (sph.toml: time_offset); the
+# comparison covers the last three periods, when the waves are fully developed
+# at x_h + 3 L (reference clock).
+SHIFT := 3.0
+WINDOW := 12.0 16.5
+THREAD_FLAG := $(if $(THREADS),--threads $(THREADS),)
+
+.PHONY: all boundary sph compare dp-study clean
+
+all: compare
+
+boundary: $(OUT)/boundary.nc
+
+$(OUT)/boundary.nc: propagator.toml $(PROPAGATOR)
+	@mkdir -p $(OUT)
+	$(PROPAGATOR) propagator.toml -o $(OUT)
+
+sph: $(OUT)/sph_dp$(DP)/gauges_elevation.nc
+
+# The case with dp replaced (paths relative to out/), then the run.
+$(OUT)/sph_dp%/gauges_elevation.nc: sph.toml $(OUT)/boundary.nc $(SPH)
+	sed -e 's|^dp = .*|dp = $*|' -e 's|"out/|"|g' sph.toml > $(OUT)/sph_dp$*.toml
+	$(SPH) $(OUT)/sph_dp$*.toml -o $(OUT)/sph_dp$* $(THREAD_FLAG)
+
+compare: $(OUT)/sph_dp$(DP)/gauges_elevation.nc
+	$(ANALYSIS) $(OUT)/sph_dp$(DP)/gauges_elevation.nc $(OUT)/reference_gauges.nc \
+	  --shift $(SHIFT) --window $(WINDOW) --period 1.5 > $(OUT)/metrics_dp$(DP).json
+	@cat $(OUT)/metrics_dp$(DP).json
+	$(PYTHON) ../../scripts/coupling_compare.py --reference $(OUT)/reference_gauges.nc \
+	  --model $(OUT)/sph_dp$(DP)/gauges_elevation.nc --label "SPH dp = $(DP) m" \
+	  --metrics $(OUT)/metrics_dp$(DP).json --shift $(SHIFT) --window $(WINDOW) \
+	  --output $(OUT)/compare_dp$(DP).png
+
+dp-study: $(foreach d,$(DP_STUDY),$(OUT)/sph_dp$(d)/gauges_elevation.nc)
+	@for d in $(DP_STUDY); do \
+	  $(ANALYSIS) $(OUT)/sph_dp$$d/gauges_elevation.nc $(OUT)/reference_gauges.nc \
+	    --shift $(SHIFT) --window $(WINDOW) --period 1.5 > $(OUT)/metrics_dp$$d.json || exit 1; \
+	done
+	$(PYTHON) ../../scripts/coupling_compare.py --reference $(OUT)/reference_gauges.nc \
+	  $(foreach d,$(DP_STUDY),--model $(OUT)/sph_dp$(d)/gauges_elevation.nc --label "dp = $(d) m" --metrics $(OUT)/metrics_dp$(d).json) \
+	  --shift $(SHIFT) --window $(WINDOW) --output $(OUT)/dp_study.png
+
+clean:
+	rm -rf $(OUT)
