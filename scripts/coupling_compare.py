@@ -8,7 +8,8 @@ computed (this script computes no metric itself: one implementation, in C++).
                         --metrics METRICS.json [--metrics METRICS2.json ...]
                         --shift S [--window T0 T1] --output FIGURE.png
 
-Gauge files are CF timeSeries NetCDF (variables time, x, station_name, eta).
+Gauge files are CF timeSeries NetCDF (variables time, x, station_name and the
+surface elevation, found by its standard name).
 The SPH clock starts at the boundary file's time offset: --shift S adds S
 seconds to the model times (as wave_analysis --shift does).
 Run it with Debian's /usr/bin/python3 (numpy, netCDF4, matplotlib).
@@ -33,10 +34,14 @@ def read_gauges(path):
             time = np.asarray(nc.variables["time"][:], dtype=float)
             x = np.asarray(nc.variables["x"][:], dtype=float)
             names = [str(n) for n in nc.variables["station_name"][:]]
-            eta = np.asarray(nc.variables["eta"][:], dtype=float)
-    except (OSError, KeyError) as error:
+            # The stages name it differently (eta, surface_elevation); the CF
+            # standard name is the same.
+            surface = [v for v in nc.variables.values()
+                       if getattr(v, "standard_name", "") == "sea_surface_height_above_mean_sea_level"]
+            eta = np.asarray(surface[0][:], dtype=float)
+    except (OSError, KeyError, IndexError) as error:
         sys.exit(f"coupling_compare.py: {path}: {error}: expected a CF timeSeries gauge file with time, x, "
-                 "station_name and eta")
+                 "station_name and sea_surface_height_above_mean_sea_level")
     return {name: (x[i], time, eta[:, i]) for i, name in enumerate(names)}
 
 

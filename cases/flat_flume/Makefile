@@ -43,6 +43,7 @@ $(OUT)/sph_dp%/gauges_elevation.nc: sph.toml $(OUT)/boundary.nc $(SPH)
 
 compare: $(OUT)/sph_dp$(DP)/gauges_elevation.nc
 	$(ANALYSIS) $(OUT)/sph_dp$(DP)/gauges_elevation.nc $(OUT)/reference_gauges.nc \
+	  --variable surface_elevation --reference-variable eta \
 	  --shift $(SHIFT) --window $(WINDOW) --period 1.5 > $(OUT)/metrics_dp$(DP).json
 	@cat $(OUT)/metrics_dp$(DP).json
 	$(PYTHON) ../../scripts/coupling_compare.py --reference $(OUT)/reference_gauges.nc \
@@ -53,7 +54,8 @@ compare: $(OUT)/sph_dp$(DP)/gauges_elevation.nc
 dp-study: $(foreach d,$(DP_STUDY),$(OUT)/sph_dp$(d)/gauges_elevation.nc)
 	@for d in $(DP_STUDY); do \
 	  $(ANALYSIS) $(OUT)/sph_dp$$d/gauges_elevation.nc $(OUT)/reference_gauges.nc \
-	    --shift $(SHIFT) --window $(WINDOW) --period 1.5 > $(OUT)/metrics_dp$$d.json || exit 1; \
+	    --variable surface_elevation --reference-variable eta --shift $(SHIFT) --window $(WINDOW) \
+	    --period 1.5 > $(OUT)/metrics_dp$$d.json || exit 1; \
 	done
 	$(PYTHON) ../../scripts/coupling_compare.py --reference $(OUT)/reference_gauges.nc \
 	  $(foreach d,$(DP_STUDY),--model $(OUT)/sph_dp$(d)/gauges_elevation.nc --label "dp = $(d) m" --metrics $(OUT)/metrics_dp$(d).json) \

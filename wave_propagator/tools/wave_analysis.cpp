@@ -104,6 +104,10 @@ int main(int argc, char** argv) {
   app.add_option("--x-tolerance", x_tolerance, "pair unnamed gauges whose x differ by at most this, m")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--variable", variable, "variable to compare (default eta)");
+  std::string reference_variable;
+  app.add_option("--reference-variable", reference_variable,
+                 "the reference file's name for it, when the stages differ (SPH gauges: surface_elevation; "
+                 "default: --variable)");
 
   std::vector<std::string> reflection_gauges;
   double depth = 0.0, gravity = 9.81, f_min = 0.0, f_max = std::numeric_limits<double>::infinity();
@@ -197,7 +201,8 @@ int main(int argc, char** argv) {
       }
       reference_path = "text gauges";
     } else if (!reference_path.empty()) {
-      reference = hycoast::waves::read_netcdf_series(reference_path, variable);
+      reference = hycoast::waves::read_netcdf_series(reference_path,
+                                                     reference_variable.empty() ? variable : reference_variable);
     } else {
       throw hycoast::InputError(hycoast::input_message("command line", "reference", "expected a reference gauge file or --text-gauge"));
     }
