@@ -390,3 +390,39 @@ TEST(FileSignal, PrimeLengthRecordIsFast) {
   EXPECT_NEAR(s->elevation(0.01 * 5000), 0.01 * std::sin(2 * kPi * 50.0 / 1.7) - mean, 1e-9);
   std::remove(path.c_str());
 }
+
+TEST(LayerVelocities, LayerMeansIntegrateToTheFlux) {
+  // Unequal layers; for every signal the thickness-weighted layer means equal
+  // the depth-averaged velocity, and the exact layer means of the linear
+  // signals equal the quadrature of their profile (the base-class default).
+  const double depth = 0.5;
+  const std::vector<double> sigma{-1.0, -0.7, -0.4, -0.15, 0.0};
+  const char* cases[] = {
+      "[wave]\ntype = \"regular\"\nheight = 0.08\nperiod = 1.5\n",
+      "[wave]\ntype = \"jonswap\"\nhm0 = 0.06\ntp = 1.5\ncomponents = 150\n",
+      "[wave]\ntype = \"stokes2\"\nheight = 0.06\nperiod = 1.5\n",
+      "[wave]\ntype = \"solitary\"\nheight = 0.1\n",
+  };
+  for (const char* text : cases) {
+    auto s = signal_from(text, depth);
+    EXPECT_EQ(s->still_water_depth(), depth);
+    const auto layers = s->layer_velocities(sigma);
+    const auto quadrature = s->IncidentSignal::layer_velocities(sigma);
+    ASSERT_EQ(layers->layer_count(), 4u);
+    for (double t : {0.0, 1.3, 3.1, 4.2, 5.0, 6.66}) {
+      std::vector<double> u(4), uq(4);
+      layers->evaluate(t, u.data());
+      quadrature->evaluate(t, uq.data());
+      double mean = 0.0, scale = 1e-12;
+      for (int k = 0; k < 4; ++k) {
+        mean += (sigma[k + 1] - sigma[k]) * u[k];
+        scale = std::max(scale, std::abs(u[k]));
+      }
+      EXPECT_NEAR(mean, s->depth_averaged_velocity(t), 1e-5 * scale) << s->describe() << " t = " << t;
+      for (int k = 0; k < 4; ++k) EXPECT_NEAR(u[k], uq[k], 1e-4 * scale) << s->describe() << " t = " << t << " k " << k;
+    }
+  }
+  auto s = signal_from(cases[0], depth);
+  EXPECT_THROW(s->layer_velocities({-1.0, -0.5}), std::invalid_argument);
+  EXPECT_THROW(s->layer_velocities({-1.0, 0.2, 0.0}), std::invalid_argument);
+}

@@ -34,6 +34,41 @@ struct Component {
   double amplitude, omega, phase, wavenumber;
 };
 
+void check_sigma_interfaces(const std::vector<double>& sigma) {
+  bool valid = sigma.size() >= 2 && sigma.front() == -1.0 && sigma.back() == 0.0;
+  for (std::size_t k = 1; valid && k < sigma.size(); ++k) valid = sigma[k] > sigma[k - 1];
+  if (!valid) {
+    throw std::invalid_argument(
+        "layer_velocities: expected layer interfaces increasing from sigma = -1 (bed) to 0 (surface)");
+  }
+}
+
+// The default layer means: 3-point Gauss-Legendre per layer over the column
+// [-d, eta_in(t)] of the signal's horizontal_velocity.
+class GaussLayerVelocities : public LayerVelocities {
+ public:
+  GaussLayerVelocities(const IncidentSignal& signal, std::vector<double> sigma)
+      : LayerVelocities(sigma.size() - 1), signal_(signal), sigma_(std::move(sigma)) {}
+  void evaluate(double t, double* layer_mean_u) const override {
+    static constexpr double kNode[3] = {-0.7745966692414834, 0.0, 0.7745966692414834};
+    static constexpr double kWeight[3] = {5.0 / 9.0, 8.0 / 9.0, 5.0 / 9.0};
+    const double depth = signal_.still_water_depth();
+    const double column = depth + signal_.elevation(t);
+    for (std::size_t k = 0; k + 1 < sigma_.size(); ++k) {
+      double sum = 0.0;
+      for (int q = 0; q < 3; ++q) {
+        const double sigma = 0.5 * (sigma_[k] + sigma_[k + 1]) + 0.5 * (sigma_[k + 1] - sigma_[k]) * kNode[q];
+        sum += 0.5 * kWeight[q] * signal_.horizontal_velocity(t, -depth + (sigma + 1.0) * column);
+      }
+      layer_mean_u[k] = column > 0.0 ? sum : 0.0;
+    }
+  }
+
+ private:
+  const IncidentSignal& signal_;
+  std::vector<double> sigma_;
+};
+
 // Elevation and flux-consistent velocity of a sum of linear components
 // (incident_signal.hpp: Wheeler stretching scaled by d/(d + eta)).
 class LinearSuperposition : public IncidentSignal {
@@ -79,12 +114,80 @@ class LinearSuperposition : public IncidentSignal {
 
   double characteristic_period() const override { return period_; }
   std::string describe() const override { return description_; }
+  double still_water_depth() const override { return depth_; }
+  std::unique_ptr<LayerVelocities> layer_velocities(const std::vector<double>& sigma) const override;
 
  private:
+  friend class LinearLayerVelocities;
   std::vector<Component> components_;
   double depth_, ramp_duration_, period_;
   std::string description_;
 };
+
+// Exact layer means of LinearSuperposition: a sigma layer [s_k, s_k+1] of the
+// column [-d, eta] stretches to the fixed [-d + (s_k + 1) d, -d + (s_k+1 + 1) d],
+// so its integral of u is sum_i a_i omega_i cos(.) W_ki with the constant
+// W_ki = P_i(z'_k+1) - P_i(z'_k) (P = velocity_profile_integral); dividing by
+// the thickness (s_k+1 - s_k)(d + eta) gives the mean.
+class LinearLayerVelocities : public LayerVelocities {
+ public:
+  LinearLayerVelocities(const LinearSuperposition& signal, const std::vector<double>& sigma)
+      : LayerVelocities(sigma.size() - 1), signal_(signal) {
+    const auto& components = signal.components_;
+    const double depth = signal.depth_;
+    weight_.resize(layer_count() * components.size());
+    inverse_fraction_.resize(layer_count());
+    for (std::size_t k = 0; k < layer_count(); ++k) {
+      inverse_fraction_[k] = 1.0 / (sigma[k + 1] - sigma[k]);
+      const double bottom = sigma[k] * depth, top = sigma[k + 1] * depth;  // stretched z'
+      for (std::size_t i = 0; i < components.size(); ++i) {
+        const auto& c = components[i];
+        weight_[k * components.size() + i] =
+            c.amplitude * c.omega *
+            (velocity_profile_integral(c.wavenumber, depth, top) - velocity_profile_integral(c.wavenumber, depth, bottom));
+      }
+    }
+  }
+
+  void evaluate(double t, double* layer_mean_u) const override {
+    const auto& components = signal_.components_;
+    const std::size_t n = components.size();
+    const double ramp = half_cosine_ramp(t, signal_.ramp_duration_);
+    // One cosine per component: eta and every layer share it. Up to 64
+    // components on the stack; more in chunks.
+    double eta = 0.0;
+    for (std::size_t k = 0; k < layer_count(); ++k) layer_mean_u[k] = 0.0;
+    double phase[64];
+    for (std::size_t start = 0; start < n; start += 64) {
+      const std::size_t count = std::min<std::size_t>(64, n - start);
+      for (std::size_t i = 0; i < count; ++i) {
+        const auto& c = components[start + i];
+        phase[i] = std::cos(c.omega * t + c.phase);
+        eta += c.amplitude * phase[i];
+      }
+      for (std::size_t k = 0; k < layer_count(); ++k) {
+        const double* w = &weight_[k * n + start];
+        double sum = 0.0;
+        for (std::size_t i = 0; i < count; ++i) sum += w[i] * phase[i];
+        layer_mean_u[k] += sum;
+      }
+    }
+    const double column = signal_.depth_ + ramp * eta;
+    for (std::size_t k = 0; k < layer_count(); ++k) {
+      layer_mean_u[k] = column > 0.0 ? ramp * layer_mean_u[k] * inverse_fraction_[k] / column : 0.0;
+    }
+  }
+
+ private:
+  const LinearSuperposition& signal_;
+  std::vector<double> weight_;  // [layer][component]
+  std::vector<double> inverse_fraction_;
+};
+
+std::unique_ptr<LayerVelocities> LinearSuperposition::layer_velocities(const std::vector<double>& sigma) const {
+  check_sigma_interfaces(sigma);
+  return std::make_unique<LinearLayerVelocities>(*this, sigma);
+}
 
 // Second-order Stokes wave with zero mean mass flux (Dean & Dalrymple 1991,
 // eqs. 11.28-11.33; return current -M/d, M = a^2 omega / (2 tanh kd)).
@@ -146,6 +249,7 @@ class StokesSecondOrder : public IncidentSignal {
 
   double characteristic_period() const override { return period_; }
   std::string describe() const override { return description_; }
+  double still_water_depth() const override { return depth_; }
 
  private:
   double amplitude_, omega_, phase_, depth_, period_, ramp_duration_;
@@ -179,6 +283,7 @@ class SolitaryWave : public IncidentSignal {
   }
   double characteristic_period() const override { return duration_; }
   std::string describe() const override { return description_; }
+  double still_water_depth() const override { return depth_; }
 
  private:
   double height_, depth_, crest_time_;
@@ -283,6 +388,7 @@ class RecordedSignal : public IncidentSignal {
 
   double characteristic_period() const override { return period_; }
   std::string describe() const override { return description_; }
+  double still_water_depth() const override { return depth_; }
 
  private:
   double ramp(double t) const { return half_cosine_ramp(t - t0_, ramp_duration_); }
@@ -370,6 +476,12 @@ std::unique_ptr<IncidentSignal> make_spectral(const CaseTable& wave, const std::
 }  // namespace
 
 IncidentSignal::~IncidentSignal() = default;
+LayerVelocities::~LayerVelocities() = default;
+
+std::unique_ptr<LayerVelocities> IncidentSignal::layer_velocities(const std::vector<double>& sigma) const {
+  check_sigma_interfaces(sigma);
+  return std::make_unique<GaussLayerVelocities>(*this, sigma);
+}
 
 double half_cosine_ramp(double t, double duration) {
   if (duration <= 0.0) return t < 0.0 ? 0.0 : 1.0;

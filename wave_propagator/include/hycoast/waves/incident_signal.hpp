@@ -35,14 +35,36 @@
 // current -M/d of Stokes' second definition of celerity (zero mean mass flux).
 #pragma once
 
+#include <cstddef>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace hycoast {
 class CaseTable;
 }
 
 namespace hycoast::waves {
+
+// Layer-mean incident velocities in terrain-following layers of fixed relative
+// thickness, for a multi-layer model's wave boundary: made once for the layer
+// interfaces, evaluated every time step (no allocation, thread-safe).
+class LayerVelocities {
+ public:
+  virtual ~LayerVelocities();
+  std::size_t layer_count() const { return layer_count_; }
+  // layer_mean_u[k], k = 0 (bed) .. layer_count() - 1 (surface), m/s: the
+  // integral of horizontal_velocity over the layer in [-d, eta_in(t)] divided
+  // by its thickness; ramp included. Their thickness-weighted sum is the
+  // depth-averaged velocity.
+  virtual void evaluate(double t, double* layer_mean_u) const = 0;
+
+ protected:
+  explicit LayerVelocities(std::size_t layer_count) : layer_count_(layer_count) {}
+
+ private:
+  std::size_t layer_count_;
+};
 
 class IncidentSignal {
  public:
@@ -58,6 +80,16 @@ class IncidentSignal {
   virtual double characteristic_period() const = 0;
   // One line for logs and file attributes, e.g. "regular H=0.02 m T=2.02 s ramp 2 T".
   virtual std::string describe() const = 0;
+  // The still-water depth at the boundary the signal was made for, m.
+  virtual double still_water_depth() const = 0;
+  // Layer means for the interfaces `sigma_interfaces` (increasing from -1 at the
+  // bed to 0 at the surface; K+1 values for K layers); std::invalid_argument
+  // otherwise. This default integrates horizontal_velocity by 3-point
+  // Gauss-Legendre per layer; the linear signals override it with the exact
+  // integrals of their profiles, precomputed per layer (with Wheeler stretching
+  // a sigma layer keeps its stretched position, so the depth structure of every
+  // component is a constant: one cosine per component per time step).
+  virtual std::unique_ptr<LayerVelocities> layer_velocities(const std::vector<double>& sigma_interfaces) const;
 };
 
 // Builds the signal described by the [wave] table of a case file, for a still-water

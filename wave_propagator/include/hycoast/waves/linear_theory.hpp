@@ -22,12 +22,20 @@ inline constexpr double kPi = 3.14159265358979323846;
 // components (k d >> 1) neither overflow nor lose precision.
 HYCOAST_HOST_DEVICE inline double velocity_profile(double wavenumber, double depth, double z) {
   const double kd = wavenumber * depth;
-  const double decay = std::exp(wavenumber * z);                 // e^{k z}, z <= 0
-  const double bed = std::exp(-2.0 * wavenumber * (z + depth));  // e^{-2 k (z + d)}
-  const double deep = std::exp(-2.0 * kd);                       // e^{-2 k d}
-  // cosh(k(z+d))/sinh(kd) = e^{kz} (1 + e^{-2k(z+d)}) / (1 - e^{-2kd})
   if (kd < 1e-6) return 1.0 / kd;  // shallow-water limit 1/(k d) (uniform profile)
-  return decay * (1.0 + bed) / (1.0 - deep);
+  // cosh(k(z+d))/sinh(kd) = e^{kz} (1 + e^{-2k(z+d)}) / (1 - e^{-2kd})
+  return std::exp(wavenumber * z) * (1.0 + std::exp(-2.0 * wavenumber * (z + depth))) /
+         -std::expm1(-2.0 * kd);
+}
+
+// sinh(k (z + d)) / (k sinh(k d)), the integral of velocity_profile from the
+// bed -d to z (so 1/k at z = 0), in the same overflow-free form.
+HYCOAST_HOST_DEVICE inline double velocity_profile_integral(double wavenumber, double depth, double z) {
+  const double kd = wavenumber * depth;
+  if (kd < 1e-6) return (z + depth) / kd;
+  // sinh(k(z+d))/(k sinh(kd)) = e^{kz} (1 - e^{-2k(z+d)}) / (k (1 - e^{-2kd}))
+  return std::exp(wavenumber * z) * -std::expm1(-2.0 * wavenumber * (z + depth)) /
+         (wavenumber * -std::expm1(-2.0 * kd));
 }
 
 // Wheeler (1970) stretching: the elevation z in [-d, eta] mapped to [-d, 0].
