@@ -1,0 +1,35 @@
+#!/bin/sh
+# The paper-scale comparison of issue 5, as a script: the propagator's
+# full-flume reference and the incident-only boundary file, the SPH run from
+# it at spacing DP, then the metrics 1-4 wavelengths from the MB
+# (wave_analysis JSON) and a figure.
+#   cases/paper_scale/run.sh [DP] [THREADS]       (default DP 0.04 m, all cores)
+# Environment: BUILD (build folder; default ../../build), PYTHON
+# (/usr/bin/python3; the figure is skipped if it lacks matplotlib), OUT
+# (output folder; default cases/paper_scale/out).
+set -eu
+here=$(cd "$(dirname "$0")" && pwd)
+dp=${1:-0.04}
+threads=${2:-}
+build=${BUILD:-$here/../../build}
+python=${PYTHON:-/usr/bin/python3}
+out=${OUT:-$here/out}
+mkdir -p "$out"
+if [ ! -f "$out/boundary.nc" ]; then
+  "$build/wave_propagator/wave_propagator" -q "$here/propagator.toml" -o "$out"
+fi
+case_file="$out/sph_dp$dp.toml"
+sed -e "s|^dp = .*|dp = $dp|" -e 's|"out/|"|g' "$here/sph.toml" > "$case_file"
+"$build/sph_nearshore/sph_nearshore" "$case_file" -o "$out/sph_dp$dp" ${threads:+--threads $threads}
+if [ -x "$build/wave_propagator/wave_analysis" ]; then
+  # SPH clock + 6 s = reference clock; two periods when the waves are fully developed at 4 L.
+  "$build/wave_propagator/wave_analysis" "$out/sph_dp$dp/gauges_elevation.nc" "$out/reference_gauges.nc" \
+    --variable surface_elevation --reference-variable eta --shift 6.0 --window 34.0 42.5 --period 4.25 \
+    > "$out/metrics_dp$dp.json"
+  cat "$out/metrics_dp$dp.json"
+  if "$python" -c "import matplotlib, netCDF4" 2>/dev/null; then
+    "$python" "$here/../../scripts/coupling_compare.py" --reference "$out/reference_gauges.nc" \
+      --model "$out/sph_dp$dp/gauges_elevation.nc" --label "SPH dp = $dp m" --metrics "$out/metrics_dp$dp.json" \
+      --shift 6.0 --window 34.0 42.5 --output "$out/compare_dp$dp.png"
+  fi
+fi
