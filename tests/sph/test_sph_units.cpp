@@ -220,6 +220,29 @@ TEST(SphCase, ErrorsNameTheFieldAndWhatWasExpected) {
   EXPECT_NE(message(t + "[physics]\nkernel = \"gauss\"\n").find("physics.kernel"), std::string::npos);
 }
 
+TEST(SphCase, SlopingBedFromATwoColumnFile) {
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/sph/bed_test";
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir + "/bed.txt");
+    f << "# x z\n0.0 -0.3\n0.5 -0.3\n1.5 -0.05  # a 1:4 slope\n";
+  }
+  const std::string text = "[simulation]\ndp = 0.02\nduration = 0.1\n[domain]\nx_min = 0.0\nx_max = 1.5\n"
+                           "wall_top = 0.2\n[seabed]\nfile = \"" + dir + "/bed.txt\"\n[[fluid]]\nz_max = 0.0\n";
+  const CaseSetup setup = sph_test::setup_from_text(text);
+  EXPECT_DOUBLE_EQ(setup.bed.at(1.0), -0.175);
+  // Every fluid particle lies above the bed by at least dp/2, and the columns
+  // reach the still water level: the fluid area is the area under z = 0.
+  const auto& p = setup.scene.particles;
+  double area = 0;
+  for (std::size_t i = setup.scene.boundary_count; i < p.size(); ++i) {
+    EXPECT_GE(p.z[i] - setup.bed.at(p.x[i]), 0.01 - 1e-9);
+    area += 0.02 * 0.02;
+  }
+  const double exact = 0.5 * 0.3 + 1.0 * (0.3 + 0.05) / 2;
+  EXPECT_NEAR(area, exact, 0.02 * 1.5);  // within half a spacing of water per column
+}
+
 TEST(SphIntegrator, FreeFallIsExact) {
   // One fluid particle far from everything: position Verlet integrates constant
   // gravity exactly, z(t) = z0 - g t^2 / 2, whatever the steps.
