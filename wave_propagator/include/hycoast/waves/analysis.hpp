@@ -90,7 +90,12 @@ double phase_lag(const TimeSeries& a, const TimeSeries& b, double period = 0.0, 
 // component with 0.05 <= (x2 - x1)/L <= 0.45 (L its linear wavelength; Goda &
 // Suzuki's validity range away from the singular spacings n L / 2) and inside
 // [f_min, f_max] is split into incident and reflected parts. Components outside
-// the valid range are left out and their energy reported.
+// the valid range are left out and their energy reported. Each bin uses the
+// wavenumber of its reassigned frequency (Auger & Flandrin 1995) under a Hann
+// window, so the leakage of a regular wave is not read as reflection (< 0.5%
+// for a record of 10 periods). Bound harmonics of steep waves travel with the
+// primary wave, not with their own free-wave celerity that the method assumes:
+// for steep regular waves set f_max below the second harmonic (e.g. 1.5 / T).
 struct ReflectionAnalysis {
   double incident_amplitude = 0.0;  // sqrt(2 m0_incident), m (the amplitude for a regular wave)
   double reflected_amplitude = 0.0; // sqrt(2 m0_reflected), m
