@@ -9,6 +9,8 @@
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/backend_rules.hpp"
 #include "hycoast/sph/equation_of_state.hpp"
+#include "hycoast/sph/interaction_setup.hpp"
+#include "hycoast/sph/modified_dbc.hpp"
 #include "hycoast/sph/symplectic.hpp"
 
 namespace hycoast::sph {
@@ -130,8 +132,25 @@ void Solver::refresh() {
   if (fresh_) return;
   sync_host();
   cells_.build(p_.x.data(), p_.z.data(), particle_count());
+  if (scene_.physics.boundary == BoundaryType::kModifiedDynamic) update_modified_dbc();
   compute_pressure();
   fresh_ = true;
+}
+
+void Solver::update_modified_dbc() {
+  const ParticleView view = particle_view();
+  const CellGridView grid = cells_.view();
+  const real rho0 = real(scene_.physics.reference_density);
+  const int nb = boundary_count();
+  real* density = p_.density.data();
+  const double* gdx = scene_.ghost_dx.data();
+  const double* gdz = scene_.ghost_dz.data();
+  with_kernel(scene_.physics, smoothing_length_, [&](const auto& kernel) {
+#pragma omp parallel for schedule(static)
+    for (int b = 0; b < nb; ++b)
+      density[b] = modified_dbc_density(kernel, view, grid, view.x[b], view.z[b], view.x[b] + gdx[b],
+                                        view.z[b] + gdz[b], rho0);
+  });
 }
 
 void Solver::compute_pressure() {
@@ -251,6 +270,8 @@ void Solver::step(double max_dt) {
   const int nb = boundary_count();
   const real rho0 = real(scene_.physics.reference_density);
   const TaitEquationOfState eos = TaitEquationOfState::make(rho0, real(scene_.sound_speed));
+  // DBC integrates the boundary density; mDBC sets it from the ghost nodes in refresh().
+  const bool integrate_boundary = scene_.physics.boundary == BoundaryType::kDynamic;
 
   // Stage 1: derivatives at t^n and the time step (Monaghan & Kos 1999).
   interact();
@@ -280,7 +301,8 @@ void Solver::step(double max_dt) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (i < nb) {
-      p_.density[i] = clamp_boundary_density(rho0_[i] + real(0.5 * dt) * drho_[i], rho0);
+      if (integrate_boundary)
+        p_.density[i] = clamp_boundary_density(rho0_[i] + real(0.5 * dt) * drho_[i], rho0);
       continue;
     }
     const ParticleState s = symplectic_predict_fluid({x0_[i], z0_[i], vx0_[i], vz0_[i], rho0_[i]},
@@ -299,8 +321,9 @@ void Solver::step(double max_dt) {
 #pragma omp parallel for schedule(static)
   for (int i = 0; i < n; ++i) {
     if (i < nb) {
-      p_.density[i] = clamp_boundary_density(
-          symplectic_correct_density(rho0_[i], p_.density[i], drho_[i], real(dt)), rho0);
+      if (integrate_boundary)
+        p_.density[i] = clamp_boundary_density(
+            symplectic_correct_density(rho0_[i], p_.density[i], drho_[i], real(dt)), rho0);
       continue;
     }
     const ParticleState s = symplectic_correct_fluid({x0_[i], z0_[i], vx0_[i], vz0_[i], rho0_[i]},
@@ -323,9 +346,12 @@ Energy Solver::energy() const {
   sync_host();
   Energy e;
   const double g = scene_.physics.gravity;
+  const TaitEquationOfState eos =
+      TaitEquationOfState::make(real(scene_.physics.reference_density), real(scene_.sound_speed));
   for (int i = boundary_count(); i < particle_count(); ++i) {
     e.kinetic += 0.5 * mass_ * (double(p_.vx[i]) * p_.vx[i] + double(p_.vz[i]) * p_.vz[i]);
     e.potential += mass_ * g * p_.z[i];
+    e.elastic += mass_ * eos.elastic_energy(p_.density[i]);
   }
   return e;
 }

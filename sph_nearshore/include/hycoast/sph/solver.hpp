@@ -51,6 +51,9 @@ struct Scene {
   ParticleArrays particles;
   int boundary_count = 0;
   std::vector<Body> bodies;  // cover [0, boundary_count) contiguously
+  // mDBC ghost nodes: r_ghost = r_b + (ghost_dx, ghost_dz), the mirror image of
+  // boundary particle b across the boundary interface (size boundary_count).
+  std::vector<double> ghost_dx, ghost_dz;
   std::vector<DampingZone> damping;
   // Domain box: fluid particles leaving it (or turning non-finite) are removed.
   double x_min = 0, x_max = 0, z_min = 0, z_max = 0;
@@ -72,10 +75,15 @@ class CellList {
   std::vector<int> cell_of_, cell_start_, sorted_, scratch_;
 };
 
+// Energy of the fluid per metre of width (J m-1). Without viscosity and
+// diffusion the SPH equations conserve kinetic + potential + elastic exactly;
+// the weak compressibility stores about gH/c0^2 of the potential energy as
+// elastic energy, released when a column collapses.
 struct Energy {
-  double kinetic = 0;    // J m-1 (per metre of width), fluid only
-  double potential = 0;  // J m-1, m g z of the fluid
-  double total() const { return kinetic + potential; }
+  double kinetic = 0;    // sum m v^2 / 2
+  double potential = 0;  // sum m g z
+  double elastic = 0;    // sum m e(rho), e the Tait internal energy (equation_of_state.hpp)
+  double total() const { return kinetic + potential + elastic; }
 };
 
 class Solver {
@@ -133,6 +141,7 @@ class Solver {
   void reorder_fluid();
   void update_bodies(double t);
   void compute_pressure();
+  void update_modified_dbc();  // boundary densities from their ghost nodes
   void interact();  // derivatives of the current state into ax_, az_, drho_
   void apply_damping(double dt);
 
