@@ -198,3 +198,17 @@ TEST(GodaSuzuki, IrregularRecordAndSpacingLimits) {
                                            sampled(regular(half), 0, 60, 0.02), half, depth, g),
                std::invalid_argument);
 }
+
+TEST(GodaSuzuki, SteepStokesWaveNeedsTheBandLimit) {
+  // A purely incident second-order Stokes wave (the CIEM wave, a2/a = 0.2):
+  // with the gauges 0.1 L apart its bound harmonic lies in the valid band and
+  // reads as ~5% "reflection"; below 1.5/T the split is clean.
+  const double d = 2.5, period = 4.25, a = 0.3, w = 2 * kPi / period;
+  const double k = linear_wavenumber(w, d, g), length = 2 * kPi / k, kd = k * d;
+  const double a2 = 0.25 * k * a * a * std::cosh(kd) * (2 + std::cosh(2 * kd)) / std::pow(std::sinh(kd), 3);
+  auto eta = [&](double x) { return [=](double t) { return a * std::cos(k * x - w * t) + a2 * std::cos(2 * (k * x - w * t)); }; };
+  const double x2 = 0.1 * length;
+  const auto g1 = sampled(eta(0.0), 0.0, 200.0, 0.02), g2 = sampled(eta(x2), 0.0, 200.0, 0.02);
+  EXPECT_GT(separate_incident_reflected(g1, 0.0, g2, x2, d, g).reflection_coefficient, 0.03);
+  EXPECT_LT(separate_incident_reflected(g1, 0.0, g2, x2, d, g, {}, 0.0, 1.5 / period).reflection_coefficient, 0.005);
+}
