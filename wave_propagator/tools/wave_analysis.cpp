@@ -6,6 +6,7 @@
 //                 [--text-scale F] [--window T0 T1] [--shift S | --fit-shift MAX]
 //                 [--period T] [--gauge NAME ...]
 //   wave_analysis MODEL.nc --reflection NAME1 NAME2 --depth D [--window T0 T1]
+//   wave_analysis --config ANALYSIS.toml   (the same options as TOML keys)
 //
 // The second form splits the waves at two gauges of one file into incident
 // and reflected parts (Goda & Suzuki 1976; incident waves travel towards +x)
@@ -104,6 +105,10 @@ int main(int argc, char** argv) {
   app.add_option("--x-tolerance", x_tolerance, "pair unnamed gauges whose x differ by at most this, m")
       ->check(CLI::NonNegativeNumber);
   app.add_option("--variable", variable, "variable to compare (default eta)");
+  // Every option may also come from a TOML file (keys = long option names,
+  // e.g. fit-shift = 1.0); unknown keys are errors.
+  app.set_config("--config", "", "read options from a TOML file");
+  app.allow_config_extras(false);
   std::string reference_variable;
   app.add_option("--reference-variable", reference_variable,
                  "the reference file's name for it, when the stages differ (SPH gauges: surface_elevation; "

@@ -234,3 +234,25 @@ TEST(WaveAnalysisCli, ReflectionOfTwoGauges) {
   EXPECT_EQ(run(dir + "waves_reflection.nc --reflection A C --depth 0.5").status, 2);
   EXPECT_EQ(run(dir + "waves_reflection.nc --reflection A B").status, 2);
 }
+
+TEST(WaveAnalysisCli, OptionsFromTomlFile) {
+  auto wave = [](double t) { return 0.01 * std::sin(2 * kPi * t / 1.2); };
+  write_gauges_with_writer(dir + "waves_config_model.nc", {{"G", 1.0, [=](double t) { return wave(t - 0.2); }}}, 0.0, 0.01, 3000);
+  write_gauges_with_writer(dir + "waves_config_reference.nc", {{"G", 1.0, wave}}, 0.0, 0.05, 600);
+  const std::string config = dir + "waves_analysis.toml";
+  std::FILE* f = std::fopen(config.c_str(), "w");
+  std::fprintf(f, "model = \"%swaves_config_model.nc\"\nreference = \"%swaves_config_reference.nc\"\n"
+                  "fit-shift = 0.5\nwindow = [5.0, 25.0]\n", dir.c_str(), dir.c_str());
+  std::fclose(f);
+  auto r = run("--config " + config);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(r.output, m, std::regex("\"shift\": (-?[0-9.eE+-]+)")));
+  EXPECT_NEAR(std::stod(m[1]), -0.2, 2e-3) << r.output;
+  f = std::fopen(config.c_str(), "w");
+  std::fprintf(f, "model = \"%swaves_config_model.nc\"\nfit-shfit = 0.5\n", dir.c_str());
+  std::fclose(f);
+  r = run("--config " + config);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.output.find("fit-shfit"), std::string::npos) << r.output;
+}
