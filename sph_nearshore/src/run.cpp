@@ -60,6 +60,16 @@ std::string estimate(const CaseSetup& setup, int threads) {
     << "expected wall time on " << threads << " thread(s): about " << std::setprecision(3) << seconds
     << " s (cost model: " << model.nanoseconds_per_particle_step << " ns per particle-step on one core, "
     << "parallel efficiency " << model.parallel_efficiency << ")\n";
+  if (setup.backend == ComputeBackend::kCuda) {
+    // Launch and transfer latency per step, then the particle rate (cost_model.hpp).
+    const double cuda_seconds =
+        steps * (kCalibratedCudaStepLatencySeconds +
+                 n * kCalibratedCudaNanosecondsPerParticleStep * 1e-9 * neighbour_scale);
+    o << "expected wall time on the cuda backend: about " << std::setprecision(3) << cuda_seconds
+      << " s (cost model: " << kCalibratedCudaStepLatencySeconds * 1e6 << " us per step + "
+      << kCalibratedCudaNanosecondsPerParticleStep << " ns per particle-step, measured on "
+      << kCalibratedCudaDevice << ")\n";
+  }
   return o.str();
 }
 

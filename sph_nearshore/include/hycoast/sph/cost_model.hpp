@@ -7,4 +7,11 @@ namespace hycoast::sph {
 inline constexpr double kCalibratedNanosecondsPerParticleStep = 1000.0;
 inline constexpr double kCalibratedParallelEfficiency = 0.9;
 
+// The cuda backend (bench_sph_backends, bench/RESULTS.md "SPH step on the cpu
+// and cuda backends"): wall time per step = latency + particles x rate, a
+// straight-line fit through 1e4..4e6 particles (within 20% at every size).
+inline constexpr double kCalibratedCudaStepLatencySeconds = 2.9e-4;
+inline constexpr double kCalibratedCudaNanosecondsPerParticleStep = 1.62;  // coefh = 1
+inline constexpr const char* kCalibratedCudaDevice = "an NVIDIA H200 (132 SMs)";
+
 }  // namespace hycoast::sph
