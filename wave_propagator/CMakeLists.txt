@@ -14,3 +14,14 @@ foreach(tool_source ${HYCOAST_PROPAGATOR_TOOLS})
   add_executable(${tool} ${tool_source})
   target_link_libraries(${tool} PRIVATE hycoast_propagator)
 endforeach()
+
+# The block-tridiagonal pressure solve is dense K x K arithmetic: vector
+# instructions (AVX2/AVX-512) make it several times faster. The project is built
+# from source where it runs, so tune the solver library for the build machine
+# unless asked not to (-DHYCOAST_NATIVE=OFF for a portable binary).
+option(HYCOAST_NATIVE "Tune the propagator library for the build machine (-march=native)" ON)
+include(CheckCXXCompilerFlag)
+check_cxx_compiler_flag(-march=native HYCOAST_HAVE_MARCH_NATIVE)
+if(HYCOAST_NATIVE AND HYCOAST_HAVE_MARCH_NATIVE)
+  target_compile_options(hycoast_propagator PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-march=native>)
+endif()

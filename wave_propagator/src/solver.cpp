@@ -72,7 +72,7 @@ struct Solver::Dispatch {
   template <int... K>
   static void pressure_for(Solver& s, std::integer_sequence<int, K...>) {
     const bool fixed = ((s.layers_ == K + 1 ? (make_pressure<K + 1>(s), true) : false) || ...);
-    if (!fixed) make_pressure<Eigen::Dynamic>(s);
+    if (!fixed) make_pressure<0>(s);  // any layer count, sized at run time
   }
 };
 
@@ -238,7 +238,9 @@ double Solver::choose_time_step(double max_step) {
   }
   if (!(speed > 0.0)) speed = std::sqrt(gravity_ * setup_.physics.dry_depth);
   const TimeSettings& ts = setup_.time;
-  const double target = 0.5 * (ts.courant_min + ts.courant_max);
+  // A new step aims three quarters into the allowed range: long steps, with
+  // room for the flow to speed up before the step must shrink again.
+  const double target = ts.courant_min + 0.75 * (ts.courant_max - ts.courant_min);
   const double courant = speed * dt_ / dx_;
   if (dt_ <= 0.0 || courant > ts.courant_max || courant < ts.courant_min) {
     dt_ = target * dx_ / speed;
@@ -435,8 +437,6 @@ void Solver::project_pressure(double dt) {
   const int K = layers_, N = cells_;
   const double c = dt / dx_, inv_dx = 1.0 / dx_;
   const double dry = setup_.physics.dry_depth;
-  constexpr int kStorage = Layers > 0 ? Layers : 64;
-  if (K > kStorage) throw InputError(input_message("model setup", "layers", "at most 64 layers"));
 
   auto active = [&](int i) { return depth_[i] > dry && !breaking_[i]; };
   // du_k/dq at each coupled face j: [q_{j-1,k}, q_{j-1,k+1}, q_{j,k}, q_{j,k+1}].
@@ -461,87 +461,93 @@ void Solver::project_pressure(double dt) {
     }
   }
 
-  // A linear form in the pressures of cells i-1, i, i+1 (slots 0, 1, 2).
-  struct Form {
-    double constant;
-    double slot[3][kStorage];
-  };
-  Form w_form, w_next, equation;
-  auto clear = [K](Form& f) {
-    f.constant = 0.0;
-    for (auto& s : f.slot) std::fill(s, s + K, 0.0);
-  };
+  // Each continuity equation is written straight into its block row: slot 0
+  // couples to cell i-1 (lower), 1 to cell i (diagonal), 2 to cell i+1 (upper).
+  // The bed velocity w_0 = M_0 and the Keller-box recursion
+  //   W_{k+1} = (w^n_{k+1} + w^n_k) - W_k + r_k (q_k - q_{k+1}),  r_k = 2 dt / h_k,
+  // give W_k = c_k + s_k M_0 + sum_m v_{k,m} q_{i,m} with s_k = (-1)^k.
+  std::vector<double>& recursion = pressure_scratch_;
+  recursion.assign(2 * K, 0.0);
+  double* v_now = recursion.data();   // v_k
+  double* v_next = v_now + K;         // v_{k+1}
   for (int i = 0; i < N; ++i) {
     if (!active(i)) {
       matrix.set_active(i, false);
       continue;
     }
     matrix.set_active(i, true);
-    // weight * u_k at face `face` (i or i+1) added to `f`.
-    auto add_velocity = [&](Form& f, int face, int k, double weight) {
-      f.constant += weight * u_[face * K + k];
+    double* slot[3] = {matrix.lower(i), matrix.diagonal(i), matrix.upper(i)};
+    for (double* block : slot) std::fill(block, block + K * K, 0.0);
+    double* rhs = matrix.rhs(i);
+    int row = 0;
+    double constant = 0.0;
+    // weight * u_k at face `face` (i or i+1) into the current row.
+    auto add_velocity = [&](int face, int k, double weight) {
+      constant += weight * u_[face * K + k];
       const double* a = &face_coupling_[(face * K + k) * 4];
-      const int left = face == i ? 0 : 1, right = left + 1;
-      f.slot[left][k] += weight * a[0];
-      f.slot[right][k] += weight * a[2];
+      const int side = face - i;  // 0: left face (cells i-1, i), 1: right face (i, i+1)
+      double* left = slot[side] + row * K;
+      double* right = slot[side + 1] + row * K;
+      left[k] += weight * a[0];
+      right[k] += weight * a[2];
       if (k + 1 < K) {
-        f.slot[left][k + 1] += weight * a[1];
-        f.slot[right][k + 1] += weight * a[3];
+        left[k + 1] += weight * a[1];
+        right[k + 1] += weight * a[3];
       }
     };
-    // weight * u dz/dx on interface k' (mean of the two faces): the term M_{k'}.
-    auto add_slope_term = [&](Form& f, int kk, double weight) {
+    // weight * M_{k'}: u dz/dx on interface k', the mean of the two faces.
+    auto add_slope_term = [&](int kk, double weight) {
       for (int face = i; face <= i + 1; ++face) {
         const double wf = 0.5 * weight * interface_slope_[face * (K + 1) + kk];
         if (wf == 0.0) continue;
         if (kk == 0) {
-          add_velocity(f, face, 0, wf);
+          add_velocity(face, 0, wf);
         } else if (kk == K) {
-          add_velocity(f, face, K - 1, wf);
+          add_velocity(face, K - 1, wf);
         } else {
-          add_velocity(f, face, kk - 1, 0.5 * wf);
-          add_velocity(f, face, kk, 0.5 * wf);
+          add_velocity(face, kk - 1, 0.5 * wf);
+          add_velocity(face, kk, 0.5 * wf);
         }
       }
     };
-    clear(w_form);
-    add_slope_term(w_form, 0, 1.0);  // w_0 = M_0 (kinematic bed condition)
     const double* w_old = &w_[i * (K + 1)];
+    double c_now = 0.0, s_now = 1.0;  // W_0 = M_0
+    std::fill(v_now, v_now + K, 0.0);
     for (int k = 0; k < K; ++k) {
-      // w_{k+1} = w^n_{k+1} + w^n_k - w_k + 2 dt (q_k - q_{k+1}) / h_k
+      row = k;
+      constant = 0.0;
       const double rate = 2.0 * dt / layer_thickness(i, k);
-      w_next.constant = w_old[k + 1] + w_old[k] - w_form.constant;
-      for (int s = 0; s < 3; ++s) {
-        for (int m = 0; m < K; ++m) w_next.slot[s][m] = -w_form.slot[s][m];
+      const double c_next = w_old[k + 1] + w_old[k] - c_now, s_next = -s_now;
+      for (int m = 0; m < K; ++m) v_next[m] = -v_now[m];
+      v_next[k] += rate;
+      if (k + 1 < K) v_next[k + 1] -= rate;
+      // equation_k = flux divergence + W_{k+1} - W_k - M_{k+1} + M_k
+      // (at k = 0 the bed terms W_0 = M_0 cancel).
+      add_velocity(i + 1, k, fraction_[k] * face_depth_[i + 1] * inv_dx);
+      add_velocity(i, k, -fraction_[k] * face_depth_[i] * inv_dx);
+      add_slope_term(k + 1, -1.0);
+      double* diagonal_row = slot[1] + k * K;
+      if (k == 0) {
+        add_slope_term(0, s_next);
+        constant += c_next;
+        for (int m = 0; m < K; ++m) diagonal_row[m] += v_next[m];
+      } else {
+        add_slope_term(k, 1.0);
+        add_slope_term(0, s_next - s_now);
+        constant += c_next - c_now;
+        for (int m = 0; m < K; ++m) diagonal_row[m] += v_next[m] - v_now[m];
       }
-      w_next.slot[1][k] += rate;
-      if (k + 1 < K) w_next.slot[1][k + 1] -= rate;
-      // equation_k = flux divergence + w_{k+1} - w_k - M_{k+1} + M_k
-      clear(equation);
-      add_velocity(equation, i + 1, k, fraction_[k] * face_depth_[i + 1] * inv_dx);
-      add_velocity(equation, i, k, -fraction_[k] * face_depth_[i] * inv_dx);
-      add_slope_term(equation, k + 1, -1.0);
-      if (k > 0) add_slope_term(equation, k, 1.0);  // at k = 0, M_0 cancels w_0
-      equation.constant += w_next.constant - (k > 0 ? w_form.constant : 0.0);
-      for (int s = 0; s < 3; ++s) {
-        for (int m = 0; m < K; ++m) {
-          equation.slot[s][m] += w_next.slot[s][m] - (k > 0 ? w_form.slot[s][m] : 0.0);
-        }
-      }
-      for (int m = 0; m < K; ++m) {
-        matrix.lower(i)(k, m) = equation.slot[0][m];
-        matrix.diagonal(i)(k, m) = equation.slot[1][m];
-        matrix.upper(i)(k, m) = equation.slot[2][m];
-      }
-      matrix.rhs(i)(k) = -equation.constant;
-      std::swap(w_form, w_next);
+      rhs[k] = -constant;
+      c_now = c_next;
+      s_now = s_next;
+      std::swap(v_now, v_next);
     }
   }
   matrix.solve();
 
   for (int i = 0; i < N; ++i) {
     double* q = &q_[i * (K + 1)];
-    for (int k = 0; k < K; ++k) q[k] = matrix.active(i) ? matrix.rhs(i)(k) : 0.0;
+    for (int k = 0; k < K; ++k) q[k] = matrix.active(i) ? matrix.rhs(i)[k] : 0.0;
     q[K] = 0.0;
   }
   for (int j = 1; j < N; ++j) {

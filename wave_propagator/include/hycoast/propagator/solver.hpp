@@ -122,6 +122,7 @@ class Solver {
   std::vector<double> centre_flux_, centre_momentum_;  // [cell][layer] SD03 q-bar, q-bar u*
   std::vector<double> interface_slope_;       // [face][interface] dz/dx of the interfaces
   std::vector<double> face_coupling_;         // [face][layer][4] du/dq of the projection
+  std::vector<double> pressure_scratch_;      // Keller-box recursion of the assembly
   double time_ = 0.0, dt_ = 0.0, last_courant_ = 0.0;
   long steps_ = 0;
   void (Solver::*advance_)(double) = nullptr;
