@@ -14,3 +14,7 @@ hycoast_add_gtest(test_propagator_validation LABELS propagator validation
 hycoast_add_gtest(test_propagator_flume LABELS propagator
   SOURCES test_flume_runs.cpp
   LIBRARIES hycoast_propagator TIMEOUT 180)
+
+hycoast_add_gtest(test_propagator_cli LABELS propagator robustness
+  SOURCES test_cli.cpp TIMEOUT 120)
+add_dependencies(test_propagator_cli wave_propagator)

@@ -85,8 +85,12 @@ TEST(WellBalanced, StillWaterOverBeachWithDryPartStaysStill) {
 }
 
 TEST(DamBreak, DryBedFrontRunsAtRitterSpeed) {
-  const double h0 = 1.0, dam = 50.0;
-  hp::ModelSetup setup = hp::testing::flat_basin(100.0, h0, 0.025, 1, /*nonhydrostatic=*/false);
+  // The tip of the front is where the first-order upwind transport of
+  // momentum smears the velocity maximum, so the front speed converges slowly
+  // with the grid: -11.4% at dx = h0/10, -8.2% at h0/20, -6.0% at h0/40,
+  // -4.4% at h0/160 (measured with this test). The 5% is met at h0/160.
+  const double h0 = 1.0, dam = 20.0;
+  hp::ModelSetup setup = hp::testing::flat_basin(60.0, h0, h0 / 160.0, 1, /*nonhydrostatic=*/false);
   setup.physics.wetting_drying = true;
   hp::Solver solver(setup, nullptr);
   std::vector<double> eta(solver.cell_count());

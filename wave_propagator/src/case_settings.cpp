@@ -56,6 +56,7 @@ Bathymetry read_bathymetry(const CaseFile& file, const CaseTable& table) {
     }
   } else {
     const std::string path = file.resolve(table.required_string("file"));
+    if (!std::ifstream(path)) table.fail("file", "expected a readable two-column file (x z), cannot open " + path);
     read_bed_file(path, bed);
   }
   const std::string key = has_points ? "points" : "file";
@@ -140,6 +141,21 @@ CaseSettings read_case(const CaseFile& file) {
     if (model.end_boundary == EndBoundary::sponge) {
       model.sponge_width = boundary->required_number("sponge_width", Range::positive());
       if (model.sponge_width >= model.length) boundary->fail("sponge_width", "expected less than domain.length");
+    }
+  }
+
+  if (!p.wetting_drying) {
+    // Without wetting and drying every cell must stay wet: say so here, where
+    // the case file and key are known.
+    const int cells = static_cast<int>(std::lround(model.length / model.cell_size));
+    const double dx = model.length / cells;
+    for (int i = 0; i < cells; ++i) {
+      const double z = model.bathymetry.bed_at((i + 0.5) * dx);
+      if (z > -p.dry_depth) {
+        bathymetry.fail(bathymetry.has("points") ? "points" : "file",
+                        "expected a bed below the still water level everywhere, or physics.wetting_drying = true "
+                        "for a beach (the bed reaches z = " + format(z) + " m at x = " + format((i + 0.5) * dx) + " m)");
+      }
     }
   }
 

@@ -642,7 +642,8 @@ void Solver::apply_sponge(double dt) {
 
 void Solver::update_breaking(double dt) {
   const PhysicsSettings& p = setup_.physics;
-  std::vector<char> was(breaking_);
+  breaking_old_ = breaking_;
+  const std::vector<char>& was = breaking_old_;
   for (int i = 0; i < cells_; ++i) {
     const double h = std::max(eta_[i] - bed_[i], 0.0);
     if (h <= p.dry_depth) {

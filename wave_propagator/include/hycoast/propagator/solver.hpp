@@ -113,7 +113,7 @@ class Solver {
   std::vector<double> u_;         // [face][layer]
   std::vector<double> w_, q_;     // [cell][interface]
   std::vector<double> omega_;     // [cell][interface] relative vertical velocity (advection)
-  std::vector<char> breaking_;    // [cell]
+  std::vector<char> breaking_, breaking_old_;  // [cell] this and the last step
   std::vector<double> sponge_rate_cell_, sponge_rate_face_;  // sigma(x), 0 outside the sponge
   // scratch of one step
   std::vector<double> u_new_;                 // [face][layer]
