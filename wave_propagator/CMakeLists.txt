@@ -25,3 +25,7 @@ check_cxx_compiler_flag(-march=native HYCOAST_HAVE_MARCH_NATIVE)
 if(HYCOAST_NATIVE AND HYCOAST_HAVE_MARCH_NATIVE)
   target_compile_options(hycoast_propagator PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-march=native>)
 endif()
+# sqrt and cbrt of the physics need not set errno: lets them compile to single instructions.
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  target_compile_options(hycoast_propagator PRIVATE $<$<COMPILE_LANGUAGE:CXX>:-fno-math-errno>)
+endif()

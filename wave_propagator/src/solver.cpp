@@ -28,10 +28,6 @@ struct Effects {
 // Largest layer count with a fixed-size pressure solver; more layers use dynamic blocks.
 constexpr int kMaxFixedLayers = 8;
 
-// Two-point Gauss-Legendre rule on [0, 1] (exact for cubics): the layer mean of
-// the incident velocity profile.
-constexpr std::array<double, 2> kGaussPoints{0.5 - 0.28867513459481287, 0.5 + 0.28867513459481287};
-
 }  // namespace
 
 struct Solver::PressureStorage {
@@ -158,6 +154,14 @@ Solver::Solver(const ModelSetup& setup, const waves::IncidentSignal* signal)
     }
   }
 
+  if (signal_ && setup.wave_boundary == WaveBoundary::weakly_reflective) {
+    std::vector<double> sigma(K + 1);
+    for (int k = 0; k <= K; ++k) sigma[k] = sigma_hat_[k] - 1.0;
+    sigma[0] = -1.0;
+    sigma[K] = 0.0;
+    incident_layers_ = signal_->layer_velocities(sigma);
+    incident_u_.assign(K, 0.0);
+  }
   advance_ = Dispatch::advance(setup.physics);
   if (setup.physics.nonhydrostatic) {
     Dispatch::pressure_for(*this, std::make_integer_sequence<int, kMaxFixedLayers>{});
@@ -401,21 +405,11 @@ void Solver::set_wave_boundary(double t_new) {
   }
   const double still_depth = -bed_[0];
   const double incident_eta = signal_ ? signal_->elevation(t_new) : 0.0;
+  // Layer means of the signal's velocity profile over the incident water
+  // column [-d, eta_in] (the signal library integrates its own theory).
+  if (incident_layers_) incident_layers_->evaluate(t_new, incident_u_.data());
   for (int k = 0; k < K; ++k) {
-    double incident_u = 0.0;
-    if (signal_) {
-      if (K == 1) {
-        incident_u = signal_->depth_averaged_velocity(t_new);
-      } else {
-        // Layer mean of the signal's profile over the layer in the incident
-        // water column [-d, eta_in] (two-point Gauss).
-        const double column = still_depth + incident_eta;
-        for (double point : kGaussPoints) {
-          const double z = -still_depth + column * (sigma_hat_[k] + point * fraction_[k]);
-          incident_u += 0.5 * signal_->horizontal_velocity(t_new, z);
-        }
-      }
-    }
+    const double incident_u = incident_layers_ ? incident_u_[k] : 0.0;
     u_[k] = weakly_reflective_velocity(incident_u, incident_eta, eta_[0], gravity_, still_depth);
   }
 }

@@ -30,6 +30,7 @@
 
 namespace hycoast::waves {
 class IncidentSignal;
+class LayerVelocities;
 }
 
 namespace hycoast::propagator {
@@ -104,6 +105,8 @@ class Solver {
 
   ModelSetup setup_;
   const waves::IncidentSignal* signal_;
+  std::unique_ptr<waves::LayerVelocities> incident_layers_;  // layer means of the signal's u
+  std::vector<double> incident_u_;                           // [layer] at the boundary
   int cells_ = 0, layers_ = 0;
   double dx_ = 0.0, gravity_ = 9.81;
   std::vector<double> fraction_, sigma_hat_, sigma_centre_;
