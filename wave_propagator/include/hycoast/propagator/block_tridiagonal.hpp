@@ -2,7 +2,9 @@
 // pressure in a flume: one K x K block row per cell (the K pressures on the
 // layer interfaces below the surface), coupled only to the two neighbouring
 // cells. Block Thomas algorithm (block LU without pivoting between blocks,
-// partial pivoting inside each diagonal block): O(N K^3) per solve, no iterations.
+// partial pivoting inside each diagonal block): O(N K^3) per solve, no
+// iterations. Each diagonal block is eliminated by Gauss-Jordan on [D | U | r]
+// (fixed K) or by LU and substitutions (any K at run time).
 //
 // The layer count is a template parameter so that the common cases (1..8
 // layers) run fixed-size loops the compiler unrolls and vectorises; Layers = 0
@@ -93,9 +95,13 @@ class BlockTridiagonal {
           }
         }
       }
-      factor_in_place(d);
-      solve_columns<1>(d, y, 1);
-      if (i + 1 < n && active_[i + 1]) solve_columns<Layers>(d, upper(i), K);
+      if constexpr (Layers > 0) {
+        gauss_jordan(d, upper(i), y, i + 1 < n && active_[i + 1]);
+      } else {
+        factor_in_place(d);
+        solve_columns<1>(d, y, 1);
+        if (i + 1 < n && active_[i + 1]) solve_columns<Layers>(d, upper(i), K);
+      }
       previous_active = true;
     }
     for (int i = n - 2; i >= 0; --i) {
@@ -114,6 +120,44 @@ class BlockTridiagonal {
  private:
   int k() const { return Layers > 0 ? Layers : layers_; }
   std::size_t block_size() const { return static_cast<std::size_t>(k()) * k(); }
+
+  // Gauss-Jordan elimination with partial pivoting of the augmented rows
+  // [D | U | r] (fixed K): leaves [I | D^-1 U | D^-1 r]. Every row update of a
+  // pivot step is independent of the others, so the arithmetic pipelines,
+  // unlike the chained substitutions of LU solves with K right-hand sides.
+  void gauss_jordan(const double* d, double* u, double* r, bool with_upper) {
+    constexpr int K = Layers > 0 ? Layers : 1;
+    constexpr int W = ((2 * K + 1) + 3) / 4 * 4;  // row width, padded to whole vectors
+    alignas(32) double aug[K][W];
+    for (int row = 0; row < K; ++row) {
+      for (int c = 0; c < K; ++c) aug[row][c] = d[row * K + c];
+      for (int c = 0; c < K; ++c) aug[row][K + c] = with_upper ? u[row * K + c] : 0.0;
+      aug[row][2 * K] = r[row];
+      for (int c = 2 * K + 1; c < W; ++c) aug[row][c] = 0.0;
+    }
+    for (int col = 0; col < K; ++col) {
+      int best = col;
+      for (int row = col + 1; row < K; ++row) {
+        if (std::abs(aug[row][col]) > std::abs(aug[best][col])) best = row;
+      }
+      if (best != col) {
+        for (int c = 0; c < W; ++c) std::swap(aug[col][c], aug[best][c]);
+      }
+      const double inverse = 1.0 / aug[col][col];
+      for (int c = 0; c < W; ++c) aug[col][c] *= inverse;
+      for (int row = 0; row < K; ++row) {
+        if (row == col) continue;
+        const double factor = aug[row][col];
+        if (factor != 0.0) subtract_scaled<W>(aug[row], aug[col], factor, W);
+      }
+    }
+    for (int row = 0; row < K; ++row) {
+      if (with_upper) {
+        for (int c = 0; c < K; ++c) u[row * K + c] = aug[row][K + c];
+      }
+      r[row] = aug[row][2 * K];
+    }
+  }
 
   // LU with partial pivoting of the K x K block a (Doolittle, in place; the
   // row exchanges are kept in pivot_ and applied to the right-hand sides). The
