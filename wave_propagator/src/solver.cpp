@@ -489,21 +489,6 @@ void Solver::project_pressure(double dt) {
         right[k + 1] += weight * a[3];
       }
     };
-    // weight * M_{k'}: u dz/dx on interface k', the mean of the two faces.
-    auto add_slope_term = [&](int kk, double weight) {
-      for (int face = i; face <= i + 1; ++face) {
-        const double wf = 0.5 * weight * interface_slope_[face * (K + 1) + kk];
-        if (wf == 0.0) continue;
-        if (kk == 0) {
-          add_velocity(face, 0, wf);
-        } else if (kk == K) {
-          add_velocity(face, K - 1, wf);
-        } else {
-          add_velocity(face, kk - 1, 0.5 * wf);
-          add_velocity(face, kk, 0.5 * wf);
-        }
-      }
-    };
     const double* w_old = &w_[i * (K + 1)];
     double c_now = 0.0, s_now = 1.0;  // W_0 = M_0
     std::fill(v_now, v_now + K, 0.0);
@@ -516,18 +501,43 @@ void Solver::project_pressure(double dt) {
       v_next[k] += rate;
       if (k + 1 < K) v_next[k + 1] -= rate;
       // equation_k = flux divergence + W_{k+1} - W_k - M_{k+1} + M_k
-      // (at k = 0 the bed terms W_0 = M_0 cancel).
-      add_velocity(i + 1, k, fraction_[k] * face_depth_[i + 1] * inv_dx);
-      add_velocity(i, k, -fraction_[k] * face_depth_[i] * inv_dx);
-      add_slope_term(k + 1, -1.0);
+      // (at k = 0 the bed terms W_0 = M_0 cancel), where
+      // M_{k'} = (1/2) sum over the two faces of u_{k'} dz_{k'}/dx, the
+      // interface velocity u_{k'} the mean of the layers above and below (the
+      // bottom or top layer at the bed and the surface). Per face this weighs
+      // the layers k-1, k, k+1 and the bed layer 0:
+      const double bed_weight = k == 0 ? s_next : s_next - s_now;
+      for (int side = 0; side < 2; ++side) {
+        const int face = i + side;
+        const double* slope = &interface_slope_[face * (K + 1)];
+        double below = 0.0, own = (side ? 1.0 : -1.0) * fraction_[k] * face_depth_[face] * inv_dx, above = 0.0;
+        if (k > 0) {  // + M_k
+          below += 0.25 * slope[k];
+          own += 0.25 * slope[k];
+        }
+        if (k + 1 < K) {  // - M_{k+1}
+          own -= 0.25 * slope[k + 1];
+          above -= 0.25 * slope[k + 1];
+        } else {
+          own -= 0.5 * slope[K];
+        }
+        const double bed = 0.5 * bed_weight * slope[0];  // W's bed velocity M_0
+        if (k == 0) {
+          own += bed;
+        } else if (k == 1) {
+          below += bed;
+        } else if (bed != 0.0) {
+          add_velocity(face, 0, bed);
+        }
+        if (below != 0.0) add_velocity(face, k - 1, below);
+        add_velocity(face, k, own);
+        if (above != 0.0) add_velocity(face, k + 1, above);
+      }
       double* diagonal_row = slot[1] + k * K;
       if (k == 0) {
-        add_slope_term(0, s_next);
         constant += c_next;
         for (int m = 0; m < K; ++m) diagonal_row[m] += v_next[m];
       } else {
-        add_slope_term(k, 1.0);
-        add_slope_term(0, s_next - s_now);
         constant += c_next - c_now;
         for (int m = 0; m < K; ++m) diagonal_row[m] += v_next[m] - v_now[m];
       }
