@@ -128,6 +128,24 @@ INSTANTIATE_TEST_SUITE_P(
                               "nowhere.txt"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 
+// The example cases shipped with the propagator stay valid (every key known).
+TEST(Cli, ExampleCasesParse) {
+  for (const char* name : {"ciem_flume.toml", "beji_battjes_bar.toml"}) {
+    const fs::path dir = scratch(std::string("example_") + name);
+    fs::copy_file(fs::path(HYCOAST_SOURCE_DIR) / "wave_propagator/examples" / name, dir / "case.toml");
+    std::string text = slurp(dir / "case.toml");
+    // Run the first second only: the check is that every key is accepted.
+    const auto at = text.find("duration = ");
+    ASSERT_NE(at, std::string::npos);
+    text.replace(at, text.find('\n', at) - at, "duration = 1.0");
+    const auto start = text.find("statistics_start = ");
+    if (start != std::string::npos) text.replace(start, text.find('\n', start) - start, "statistics_start = 0.0");
+    write(dir / "case.toml", text);
+    const Result r = run(dir, "case.toml -q");
+    EXPECT_EQ(r.status, 0) << name << ": " << r.err;
+  }
+}
+
 TEST(Cli, MissingCaseFileExitsTwo) {
   const fs::path dir = scratch("missing");
   const Result r = run(dir, "no_such_case.toml");
