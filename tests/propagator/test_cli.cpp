@@ -54,7 +54,7 @@ const std::string kGoodCase =
     "[wave]\ntype = \"regular\"\nheight = 0.02\nperiod = 2.0\n"
     "[boundary]\nend = \"sponge\"\nsponge_width = 8.0\n"
     "[time]\nduration = 4.0\n"
-    "[output]\ninterval = 0.1\ngauges = [2.0, 5.0]\nstatistics_file = \"statistics.csv\"\n"
+    "[output]\ninterval = 0.1\ngauges = [2.0, 5.0]\nstatistics_file = \"statistics.csv\"\nsnapshot_interval = 1.0\n"
     "[[hybridization]]\nx = 6.0\nincident_only = false\nfile = \"boundary.nc\"\n";
 
 void write(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
@@ -87,6 +87,13 @@ TEST(Cli, SmallRunWritesOutputsAndSummary) {
   EXPECT_TRUE(fs::exists(dir / "gauges.nc"));
   EXPECT_TRUE(fs::exists(dir / "boundary.nc"));
   EXPECT_TRUE(fs::exists(dir / "statistics.csv"));
+  // ParaView snapshots at t = 0, 1, 2, 3, 4 s and their collection.
+  EXPECT_TRUE(fs::exists(dir / "flume_00004.vtu"));
+  const std::string collection = slurp(dir / "flume.pvd");
+  std::size_t datasets = 0;
+  for (auto at = collection.find("<DataSet"); at != std::string::npos; at = collection.find("<DataSet", at + 1)) ++datasets;
+  EXPECT_EQ(datasets, 5u);
+  EXPECT_NE(slurp(dir / "flume_00002.vtu").find("NumberOfCells=\"398\""), std::string::npos);  // 199 x 2 quads
   EXPECT_FALSE(has_partial(dir));
 }
 

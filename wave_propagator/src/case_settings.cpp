@@ -185,6 +185,11 @@ CaseSettings read_case(const CaseFile& file) {
     if (out.statistics_end > model.time.duration || out.statistics_end <= out.statistics_start) {
       output->fail("statistics_end", "expected statistics_start < statistics_end <= time.duration");
     }
+    out.snapshot_interval = output->number("snapshot_interval", 0.0, Range::non_negative());
+    out.snapshot_stem = output->string("snapshot_stem", "flume");
+    if (out.snapshot_stem.empty() || out.snapshot_stem.find('/') != std::string::npos) {
+      output->fail("snapshot_stem", "expected a file name stem without '/'");
+    }
     if (!out.statistics_file.empty()) {
       const auto dot = out.statistics_file.find_last_of('.');
       const std::string ext = dot == std::string::npos ? "" : out.statistics_file.substr(dot);

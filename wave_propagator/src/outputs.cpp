@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "hycoast/atomic_output.hpp"
@@ -206,6 +208,98 @@ void StatisticsOutput::finish() {
           << ',' << st.significant_period << ',' << st.mean_level << '\n';
     }
     if (!out) throw std::runtime_error(path_ + ": write failed");
+  }
+  output.commit();
+}
+
+// ---------------------------------------------------------------------------
+SnapshotOutput::SnapshotOutput(std::string directory, std::string stem, double interval, double end)
+    : SampledOutput(interval, 0.0, end),
+      directory_(std::move(directory)),
+      stem_(std::move(stem)),
+      interval_(interval),
+      end_(end) {}
+
+void SnapshotOutput::begin(const Solver& solver) {
+  next_ = 0;
+  after_step(solver);
+}
+
+void SnapshotOutput::after_step(const Solver& solver) {
+  const double due = next_ * interval_;
+  if (solver.time() + 1e-9 * interval_ < due || due > end_ + 1e-9 * interval_) return;
+  write(solver);
+  next_ = static_cast<long>(std::floor(solver.time() / interval_ + 1e-9)) + 1;
+}
+
+void SnapshotOutput::write(const Solver& s) {
+  const int N = s.cell_count(), K = s.layer_count();
+  std::ostringstream name;
+  name << stem_ << "_" << std::setw(5) << std::setfill('0') << entries_.size() << ".vtu";
+  AtomicOutput output((directory_.empty() ? std::string(".") : directory_) + "/" + name.str());
+  {
+    std::ofstream f(output.temp_path());
+    if (!f) throw std::runtime_error(output.final_path() + ": cannot write the snapshot");
+    f << std::setprecision(9);
+    const long points = static_cast<long>(N) * (K + 1), cells = static_cast<long>(N - 1) * K;
+    f << "<?xml version=\"1.0\"?>\n<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\">\n"
+      << "<UnstructuredGrid>\n<FieldData><DataArray type=\"Float64\" Name=\"TimeValue\" NumberOfTuples=\"1\" "
+         "format=\"ascii\">"
+      << s.time() << "</DataArray></FieldData>\n"
+      << "<Piece NumberOfPoints=\"" << points << "\" NumberOfCells=\"" << cells << "\">\n<Points>\n"
+      << "<DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (int i = 0; i < N; ++i) {
+      for (int k = 0; k <= K; ++k) {
+        f << s.cell_x(i) << " 0 " << s.bed(i) + s.depth(i) * s.interface_sigma(k) << "\n";
+      }
+    }
+    f << "</DataArray>\n</Points>\n<Cells>\n<DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (int i = 0; i + 1 < N; ++i) {
+      for (int k = 0; k < K; ++k) {
+        const long a = static_cast<long>(i) * (K + 1) + k, b = a + (K + 1);
+        f << a << ' ' << b << ' ' << b + 1 << ' ' << a + 1 << "\n";
+      }
+    }
+    f << "</DataArray>\n<DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (long c = 1; c <= cells; ++c) f << 4 * c << "\n";
+    f << "</DataArray>\n<DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+    for (long c = 0; c < cells; ++c) f << "9\n";  // VTK_QUAD
+    f << "</DataArray>\n</Cells>\n<CellData Scalars=\"u\">\n"
+      << "<DataArray type=\"Float64\" Name=\"u\" format=\"ascii\">\n";
+    for (int i = 0; i + 1 < N; ++i) {
+      for (int k = 0; k < K; ++k) f << s.u(i + 1, k) << "\n";
+    }
+    f << "</DataArray>\n</CellData>\n<PointData Scalars=\"w\">\n";
+    const char* names[3] = {"w", "q", "eta"};
+    for (int field = 0; field < 3; ++field) {
+      f << "<DataArray type=\"Float64\" Name=\"" << names[field] << "\" format=\"ascii\">\n";
+      for (int i = 0; i < N; ++i) {
+        for (int k = 0; k <= K; ++k) {
+          f << (field == 0 ? s.w(i, k) : field == 1 ? s.q(i, k) : s.eta(i)) << "\n";
+        }
+      }
+      f << "</DataArray>\n";
+    }
+    f << "</PointData>\n</Piece>\n</UnstructuredGrid>\n</VTKFile>\n";
+    if (!f) throw std::runtime_error(output.final_path() + ": write failed");
+  }
+  output.commit();
+  entries_.emplace_back(s.time(), name.str());
+}
+
+void SnapshotOutput::finish() {
+  AtomicOutput output((directory_.empty() ? std::string(".") : directory_) + "/" + stem_ + ".pvd");
+  {
+    std::ofstream f(output.temp_path());
+    if (!f) throw std::runtime_error(output.final_path() + ": cannot write the collection");
+    f << std::setprecision(10)
+      << "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      << "<Collection>\n";
+    for (const auto& [time, file] : entries_) {
+      f << "<DataSet timestep=\"" << time << "\" group=\"\" part=\"0\" file=\"" << file << "\"/>\n";
+    }
+    f << "</Collection>\n</VTKFile>\n";
+    if (!f) throw std::runtime_error(output.final_path() + ": write failed");
   }
   output.commit();
 }

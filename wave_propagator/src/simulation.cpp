@@ -130,7 +130,7 @@ RunSummary run_case(const CaseSettings& settings, const RunOptions& options) {
   for (const auto& p : settings.hybridization) (p.incident_only ? incident_points : full_points).push_back(&p);
 
   const bool full_run = incident_points.empty() || !full_points.empty() || !out.gauges.empty() ||
-                        !out.statistics_file.empty();
+                        !out.statistics_file.empty() || out.snapshot_interval > 0.0;
   if (full_run) {
     Solver solver(settings.model, settings.signal.get());
     std::vector<std::unique_ptr<SampledOutput>> outputs;
@@ -142,6 +142,10 @@ RunSummary run_case(const CaseSettings& settings, const RunOptions& options) {
       outputs.push_back(std::make_unique<StatisticsOutput>(join(directory, out.statistics_file), solver,
                                                            out.interval, out.statistics_start,
                                                            out.statistics_end, settings.title));
+    }
+    if (out.snapshot_interval > 0.0) {
+      outputs.push_back(std::make_unique<SnapshotOutput>(directory, out.snapshot_stem, out.snapshot_interval,
+                                                         duration));
     }
     for (const HybridizationPoint* p : full_points) {
       outputs.push_back(std::make_unique<BoundaryOutput>(

@@ -31,6 +31,8 @@ struct OutputSettings {
   std::string statistics_file;        // "" = none; a .csv table
   double statistics_start = 0.0;      // s
   double statistics_end = 0.0;        // s (0: the end of the run)
+  double snapshot_interval = 0.0;     // s; 0: no ParaView snapshots
+  std::string snapshot_stem = "flume";  // files STEM_NNNNN.vtu and STEM.pvd
 };
 
 struct CaseSettings {

@@ -33,8 +33,8 @@ class SampledOutput {
   SampledOutput(double interval, double start, double end);
   virtual ~SampledOutput();
   // Call once before the first step, then after every step.
-  void begin(const Solver& solver);
-  void after_step(const Solver& solver);
+  virtual void begin(const Solver& solver);
+  virtual void after_step(const Solver& solver);
   // Completes the file (atomic rename); without it no file appears.
   virtual void finish() = 0;
 
@@ -100,6 +100,32 @@ class StatisticsOutput final : public SampledOutput {
   double interval_, first_time_ = -1.0;
   std::vector<double> x_, bed_;
   std::vector<std::vector<double>> series_;  // [cell][sample]
+};
+
+// Snapshots of the flume for ParaView: one VTK XML unstructured grid per
+// snapshot (DIRECTORY/STEM_NNNNN.vtu: a quad per layer between neighbouring
+// cell centres, points on the layer interfaces at (x, 0, z)), with cell data u
+// (the layer velocity at the face between the two columns) and point data w,
+// the non-hydrostatic pressure q and eta; and DIRECTORY/STEM.pvd, the time
+// collection, written by finish(). A snapshot is taken at the first step at or
+// after each multiple of the interval (no interpolation: the state of a step).
+class SnapshotOutput final : public SampledOutput {
+ public:
+  SnapshotOutput(std::string directory, std::string stem, double interval, double end);
+  void begin(const Solver& solver) override;
+  void after_step(const Solver& solver) override;
+  void finish() override;
+
+ protected:
+  void sample(const Solver&, std::vector<double>&) const override {}
+  void emit(double, const std::vector<double>&) override {}
+
+ private:
+  void write(const Solver& solver);
+  std::string directory_, stem_;
+  double interval_, end_;
+  long next_ = 0;
+  std::vector<std::pair<double, std::string>> entries_;
 };
 
 }  // namespace hycoast::propagator
