@@ -119,3 +119,37 @@ TEST(DamBreak, DryBedFrontRunsAtRitterSpeed) {
 }
 
 }  // namespace
+
+namespace {
+
+// A constant horizontal eddy viscosity nu damps a long standing wave: with
+// du/dt = ... + nu d2u/dx2 acting on the velocity only (half the energy), the
+// amplitude decays as exp(-nu k^2 t / 2). The scheme itself (forward-backward,
+// linear regime) adds no damping of its own, so the measured rate is the
+// viscosity's.
+TEST(Viscosity, ConstantEddyViscosityDampsStandingWaveAtTheoreticalRate) {
+  const double depth = 1.0, length = 20.0, nu = 0.05, amplitude = 1e-4;
+  hp::ModelSetup setup = hp::testing::flat_basin(length, depth, 0.1, 1, /*nonhydrostatic=*/false);
+  setup.physics.viscosity = hp::ViscosityModel::constant;
+  setup.physics.eddy_viscosity = nu;
+  hp::Solver solver(setup, nullptr);
+  const double k = 2.0 * M_PI / length;
+  std::vector<double> eta(solver.cell_count());
+  for (int i = 0; i < solver.cell_count(); ++i) eta[i] = amplitude * std::cos(k * solver.cell_x(i));
+  solver.set_state(eta, {}, {});
+  const double period = length / std::sqrt(kGravity * depth);
+  // Amplitude = the largest |eta| at the wall over the last period of the run:
+  // the crest at t = 9 T, the earliest (least damped) of the last period's extremes.
+  double late = 0.0;
+  const double end = 10.0 * period;
+  hp::testing::run_until(solver, end, [&](const hp::Solver& s) {
+    if (s.time() > end - period) late = std::max(late, std::abs(s.eta(0)));
+  });
+  const double expected = std::exp(-nu * k * k * (end - period) / 2.0);
+  const double measured = late / (amplitude * std::cos(k * solver.cell_x(0)));
+  std::printf("viscosity: amplitude ratio after 10 periods %.4f, theory exp(-nu k^2 t / 2) = %.4f\n", measured,
+              expected);
+  EXPECT_NEAR(std::log(measured) / std::log(expected), 1.0, 0.05);
+}
+
+}  // namespace

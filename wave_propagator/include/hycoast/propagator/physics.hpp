@@ -105,10 +105,4 @@ HYCOAST_HOST_DEVICE inline double sponge_max_rate(double width, double depth, do
   return 12.0 * std::sqrt(gravity * depth) / width;
 }
 
-// Courant number of the explicit step: (sqrt(g h) + |u|) dt / dx.
-HYCOAST_HOST_DEVICE inline double courant_number(double depth, double speed, double gravity,
-                                                 double time_step, double cell_size) {
-  return (std::sqrt(gravity * depth) + std::abs(speed)) * time_step / cell_size;
-}
-
 }  // namespace hycoast::propagator
