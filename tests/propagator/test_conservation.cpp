@@ -153,3 +153,38 @@ TEST(Viscosity, ConstantEddyViscosityDampsStandingWaveAtTheoreticalRate) {
 }
 
 }  // namespace
+
+namespace {
+
+// Bottom friction on a uniform current U0 in a long flat basin: far from the
+// walls (before their waves arrive, t < L / (2 sqrt(g d))) the flow obeys
+// dU/dt = -c_f U |U| / h, so U(t) = U0 / (1 + c_f U0 t / h), with
+// c_f = g n^2 / h^(1/3) (Manning) or g / C^2 (Chezy).
+void check_friction_decay(hp::FrictionLaw law, double coefficient, double expected_cf) {
+  const double depth = 1.0, length = 200.0, u0 = 0.5, t_end = 20.0;
+  hp::ModelSetup setup = hp::testing::flat_basin(length, depth, 0.5, 2, /*nonhydrostatic=*/false);
+  setup.physics.friction = law;
+  setup.physics.manning_n = coefficient;
+  setup.physics.chezy = coefficient;
+  hp::Solver solver(setup, nullptr);
+  const int N = solver.cell_count(), K = solver.layer_count();
+  std::vector<double> u((N + 1) * K, u0);
+  for (int k = 0; k < K; ++k) u[k] = u[N * K + k] = 0.0;  // walls
+  solver.set_state(std::vector<double>(N, 0.0), u, {});
+  hp::testing::run_until(solver, t_end, [](const hp::Solver&) {});
+  const double measured = solver.depth_averaged_u(N / 2);
+  const double theory = u0 / (1.0 + expected_cf * u0 * t_end / depth);
+  std::printf("friction: U(%.0f s) = %.5f m/s, theory %.5f m/s (%+.3f%%)\n", t_end, measured, theory,
+              100.0 * (measured / theory - 1.0));
+  EXPECT_NEAR(measured / theory, 1.0, 0.005);
+}
+
+TEST(Friction, ManningDecayOfUniformCurrent) {
+  check_friction_decay(hp::FrictionLaw::manning, 0.03, kGravity * 0.03 * 0.03 / std::cbrt(1.0));
+}
+
+TEST(Friction, ChezyDecayOfUniformCurrent) {
+  check_friction_decay(hp::FrictionLaw::chezy, 30.0, kGravity / (30.0 * 30.0));
+}
+
+}  // namespace
