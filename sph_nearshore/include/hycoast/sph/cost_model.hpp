@@ -4,7 +4,10 @@
 
 namespace hycoast::sph {
 
-inline constexpr double kCalibratedNanosecondsPerParticleStep = 1000.0;
+// CPU time of one thread per particle and step at coefh = 1: 580 ns in
+// bench_sph_cpu (still water, DBC, 1e4..1e6 particles), 650-700 ns in a
+// Lobovsky run with gauges every 0.5 ms (DBC / mDBC); the larger is used.
+inline constexpr double kCalibratedNanosecondsPerParticleStep = 650.0;
 inline constexpr double kCalibratedParallelEfficiency = 0.9;
 
 // The cuda backend (bench_sph_backends, bench/RESULTS.md "SPH step on the cpu
