@@ -269,6 +269,39 @@ z_max = 1.02
   EXPECT_NEAR(z, 1.01 - 0.5 * 9.81 * solver.time() * solver.time(), 1e-12);
 }
 
+TEST(SphSolver, FluidLeavingTheDomainIsCountedAndRemoved) {
+  // A column released towards an open end (no right wall): the fluid that
+  // falls off the bed's end and out of the domain box is removed and counted,
+  // mass is the remaining particles' mass, and nothing non-finite is kept.
+  CaseSetup setup = sph_test::setup_from_text(R"(
+[simulation]
+dp = 0.02
+duration = 1.0
+[domain]
+x_min = 0.0
+x_max = 0.6
+wall_top = 0.4
+right_wall = false
+top = 0.5
+[seabed]
+z = 0.0
+[[fluid]]
+x_max = 0.3
+z_max = 0.3
+)");
+  Solver solver(std::move(setup.scene));
+  const int initial = solver.fluid_count();
+  while (solver.time() < 1.0) solver.step();
+  EXPECT_GT(solver.removed_count(), 0);
+  EXPECT_EQ(solver.fluid_count() + solver.removed_count(), initial);
+  EXPECT_DOUBLE_EQ(solver.fluid_mass(), solver.particle_mass() * (initial - solver.removed_count()));
+  const auto& p = solver.particles();
+  for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) {
+    ASSERT_TRUE(std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && std::isfinite(p.vx[i]));
+    ASSERT_TRUE(p.x[i] >= solver.scene().x_min && p.x[i] <= solver.scene().x_max);
+  }
+}
+
 TEST(SphModifiedDbc, GhostExtrapolationIsHydrostaticInStillWater) {
   CaseSetup setup = sph_test::setup_from_text(std::string(kTank) + "[physics]\nboundary = \"mdbc\"\n");
   Solver solver(std::move(setup.scene));
