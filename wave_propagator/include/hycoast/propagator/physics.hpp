@@ -8,13 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#ifndef HYCOAST_HOST_DEVICE
-#if defined(__CUDACC__)
-#define HYCOAST_HOST_DEVICE __host__ __device__
-#else
-#define HYCOAST_HOST_DEVICE
-#endif
-#endif
+#include "hycoast/host_device.hpp"
 
 namespace hycoast::propagator {
 

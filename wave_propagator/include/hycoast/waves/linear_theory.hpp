@@ -4,13 +4,7 @@
 
 #include <cmath>
 
-#ifndef HYCOAST_HOST_DEVICE
-#if defined(__CUDACC__)
-#define HYCOAST_HOST_DEVICE __host__ __device__
-#else
-#define HYCOAST_HOST_DEVICE
-#endif
-#endif
+#include "hycoast/host_device.hpp"
 
 namespace hycoast::waves {
 
