@@ -1,10 +1,9 @@
-// HOST_DEVICE marks the physics functions that both the OpenMP loops and the
-// CUDA kernels call (one formula, one place). Under nvcc it expands to
-// __host__ __device__; in a plain C++ compiler it is empty.
+// HOST_DEVICE marks the SPH physics functions that both the OpenMP loops and
+// the CUDA kernels call (one formula, one place): the project's
+// HYCOAST_HOST_DEVICE (__host__ __device__ under nvcc, empty otherwise) under
+// the short name the SPH headers use.
 #pragma once
 
-#if defined(__CUDACC__)
-#define HOST_DEVICE __host__ __device__
-#else
-#define HOST_DEVICE
-#endif
+#include "hycoast/host_device.hpp"
+
+#define HOST_DEVICE HYCOAST_HOST_DEVICE
