@@ -6,6 +6,7 @@ hycoast_add_gtest(coupling_moving_boundary_tests
   SOURCES test_moving_boundary.cpp
   LIBRARIES hycoast_sph
   TIMEOUT 60)
+add_dependencies(coupling_moving_boundary_tests sph_nearshore)  # the command-line bad-input test
 
 hycoast_add_gtest(coupling_flat_flume_tests
   LABELS coupling

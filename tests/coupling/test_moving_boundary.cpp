@@ -4,8 +4,15 @@
 // rows that never tear apart, and the checks made before any particle moves.
 #include <gtest/gtest.h>
 
+#include <sys/wait.h>
+
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 #include <functional>
+#include <iterator>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -379,6 +386,54 @@ TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("moving_boundary.station"), std::string::npos) << error.what();
     EXPECT_NE(std::string(error.what()).find("far"), std::string::npos) << error.what();
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// sph_nearshore itself refuses a mismatched boundary file with exit status 2,
+// a message naming the file and the field, and no output, before any particle moves.
+TEST(MovingBoundaryCli, BadInputExitsTwoBeforeAnyParticleMoves) {
+  const LinearWave wave;
+  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
+                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  data.header.provenance.title = "synthetic";
+  data.header.provenance.output_interval = 0.05;
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/cli";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  hycoast::boundary::write_file(dir + "/b.nc", data);
+  // A valid case: station x = 10 m, depth 0.4 m, 5 s of a 6 s record.
+  auto case_text = [](double duration, double x_min, double bed_z) {
+    std::ostringstream c;
+    c << "[simulation]\ndp = 0.05\nduration = " << duration << "\n[domain]\nx_min = " << x_min
+      << "\nx_max = 13.0\nleft_wall = false\nwall_top = 0.2\n[seabed]\nz = " << bed_z
+      << "\n[moving_boundary]\nfile = 'b.nc'\n[[fluid]]\nx_min = 10.0\nz_max = 0.0\n";
+    return c.str();
+  };
+  struct Case {
+    std::string name, text, field;
+  };
+  const std::vector<Case> cases{
+      {"depth", case_text(5.0, 9.0, -0.45), "station_depth"},  // bed 0.05 m = dp below the station's
+      {"short", case_text(7.0, 9.0, -0.4), "time"},            // longer than the record
+      {"outside", case_text(5.0, 10.5, -0.4), "station_x"},    // MB left of the domain
+  };
+  const std::string sph = std::string(HYCOAST_BINARY_DIR) + "/sph_nearshore/sph_nearshore";
+  for (const Case& c : cases) {
+    std::ofstream(dir + "/" + c.name + ".toml") << c.text;
+    const std::string out = dir + "/out_" + c.name;
+    const std::string log = dir + "/" + c.name + ".log";
+    const int status = std::system((sph + " -q " + dir + "/" + c.name + ".toml -o " + out + " > " + log + " 2>&1").c_str());
+    ASSERT_TRUE(WIFEXITED(status)) << c.name;
+    EXPECT_EQ(WEXITSTATUS(status), 2) << c.name;
+    std::ifstream in(log);
+    const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(message.find("b.nc"), std::string::npos) << c.name << ": " << message;
+    EXPECT_NE(message.find(c.field), std::string::npos) << c.name << ": " << message;
+    EXPECT_FALSE(std::filesystem::exists(out + "/gauges_elevation.nc")) << c.name;
   }
 }
 
