@@ -8,9 +8,10 @@ hycoast_add_gtest(coupling_moving_boundary_tests
   TIMEOUT 60)
 add_dependencies(coupling_moving_boundary_tests sph_nearshore)  # the command-line bad-input test
 
+# Also labelled `cases`: it runs the scene's own case files (cases/flat_flume).
 hycoast_add_gtest(coupling_flat_flume_tests
-  LABELS coupling
+  LABELS coupling cases
   SOURCES test_flat_flume.cpp
   LIBRARIES hycoast_sph hycoast_propagator
-  TIMEOUT 900)
+  TIMEOUT 600)
 add_dependencies(coupling_flat_flume_tests wave_propagator sph_nearshore)

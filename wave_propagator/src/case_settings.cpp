@@ -10,13 +10,6 @@ namespace hycoast::propagator {
 
 namespace {
 
-std::string format(double v) {
-  std::ostringstream out;
-  out.precision(10);
-  out << v;
-  return out.str();
-}
-
 // Two columns x z (m) per line; '#' starts a comment.
 void read_bed_file(const std::string& path, Bathymetry& bed) {
   std::ifstream in(path);
@@ -63,8 +56,8 @@ Bathymetry read_bathymetry(const CaseFile& file, const CaseTable& table) {
   if (bed.x.size() < 2) table.fail(key, "expected at least two bed points");
   for (std::size_t i = 1; i < bed.x.size(); ++i) {
     if (!(bed.x[i] > bed.x[i - 1])) {
-      table.fail(key, "expected strictly increasing x, got x = " + format(bed.x[i]) + " after " +
-                          format(bed.x[i - 1]));
+      table.fail(key, "expected strictly increasing x, got x = " + format_number(bed.x[i]) + " after " +
+                          format_number(bed.x[i - 1]));
     }
   }
   return bed;
@@ -154,7 +147,7 @@ CaseSettings read_case(const CaseFile& file) {
       if (z > -p.dry_depth) {
         bathymetry.fail(bathymetry.has("points") ? "points" : "file",
                         "expected a bed below the still water level everywhere, or physics.wetting_drying = true "
-                        "for a beach (the bed reaches z = " + format(z) + " m at x = " + format((i + 0.5) * dx) + " m)");
+                        "for a beach (the bed reaches z = " + format_number(z) + " m at x = " + format_number((i + 0.5) * dx) + " m)");
       }
     }
   }
@@ -202,14 +195,14 @@ CaseSettings read_case(const CaseFile& file) {
   for (const CaseTable& point : root.tables("hybridization")) {
     HybridizationPoint h;
     h.x = point.required_number("x", Range{0.0, model.length, true});
-    h.name = point.string("name", "x" + format(h.x));
+    h.name = point.string("name", "x" + format_number(h.x));
     h.file = point.string("file", "boundary_" + h.name + ".nc");
     h.incident_only = point.boolean("incident_only", true);
     h.flat_length = point.number("flat_length", 0.0, Range::non_negative());
     h.sponge_length = point.number("sponge_length", 0.0, Range::non_negative());
     if (!(model.bathymetry.bed_at(h.x) < -p.dry_depth)) {
       point.fail("x", "expected a wet point (bed below the still water level), the bed is at z = " +
-                          format(model.bathymetry.bed_at(h.x)) + " m");
+                          format_number(model.bathymetry.bed_at(h.x)) + " m");
     }
     if (h.incident_only && !settings.signal) point.fail("incident_only", "expected a [wave] table to drive the incident-only run");
     if (h.incident_only && settings.signal) {
@@ -217,7 +210,7 @@ CaseSettings read_case(const CaseFile& file) {
       const double wavelength = characteristic_wavelength(*settings.signal, depth, p.gravity);
       if (h.flat_length > 0.0 && h.flat_length < 2.0 * wavelength) {
         point.fail("flat_length", "expected at least two wavelengths at the local depth (" +
-                                      format(2.0 * wavelength) + " m), got " + format(h.flat_length));
+                                      format_number(2.0 * wavelength) + " m), got " + format_number(h.flat_length));
       }
     }
     settings.hybridization.push_back(h);

@@ -8,6 +8,7 @@
 //   3  numerical failure: the simulation became unstable (NaN, depth blow-up)
 #pragma once
 
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -40,6 +41,14 @@ inline std::string input_message(const std::string& file, const std::string& fie
   if (!field.empty()) message += ": " + field;
   message += ": " + expected;
   return message;
+}
+
+// A number for a message, with `significant_digits` digits ("0.019", "1e-06").
+inline std::string format_number(double value, int significant_digits = 10) {
+  std::ostringstream out;
+  out.precision(significant_digits);
+  out << value;
+  return out.str();
 }
 
 }  // namespace hycoast

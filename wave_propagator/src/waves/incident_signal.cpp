@@ -22,12 +22,8 @@ namespace hycoast::waves {
 
 namespace {
 
-std::string format(double v) {
-  std::ostringstream out;
-  out.precision(6);
-  out << v;
-  return out.str();
-}
+// Six digits are enough for the one-line signal descriptions.
+std::string format(double v) { return format_number(v, 6); }
 
 // One linear component: eta = amplitude cos(omega t + phase).
 struct Component {
