@@ -22,22 +22,11 @@
 #include "hycoast/sph/backend.hpp"
 #include "hycoast/sph/case_setup.hpp"
 #include "hycoast/sph/solver.hpp"
+#include "bench_scenes.hpp"
 
 using namespace hycoast::sph;
 
 namespace {
-
-CaseSetup tank(double particles) {
-  const double depth = 1.0, length = 4.0 * depth;
-  const double dp = std::sqrt(length * depth / particles);
-  std::ostringstream s;
-  s.precision(17);
-  s << "[simulation]\ndp = " << dp << "\nduration = 1.0\n"
-    << "[domain]\nx_min = 0.0\nx_max = " << length << "\nwall_top = " << 1.2 * depth << "\n"
-    << "[seabed]\nz = " << -depth << "\n[[fluid]]\nz_max = 0.0\n";
-  const auto file = hycoast::CaseFile::from_string(s.str(), "bench_tank.toml");
-  return load_case(*file);
-}
 
 struct Row {
   std::string backend;
@@ -49,7 +38,7 @@ struct Row {
 };
 
 Row measure(double target, ComputeBackend backend, int warmup, int steps) {
-  CaseSetup setup = tank(target);
+  CaseSetup setup = sph_bench::still_water_tank(target);
   Solver solver(std::move(setup.scene), backend);
   for (int k = 0; k < warmup; ++k) solver.step();
   const double pairs0 = solver.interactions();
