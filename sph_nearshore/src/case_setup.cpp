@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iomanip>
 #include <limits>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 #include "hycoast/boundary_file.hpp"
@@ -127,60 +129,101 @@ void SceneBuilder::add_body(std::string name, const std::vector<std::array<doubl
 }
 
 void SceneBuilder::add_wall(double x_face, double z_top, int side) {
-  for (int k = 0; k < layers_; ++k) {
-    const double x = x_face + side * (k + 0.5) * dp_;
-    const double base = bed_.at(x);
-    wall_columns_.push_back(x);
-    if (k == 0) surfaces_.push_back({x_face, bed_.at(x_face), x_face, z_top});
-    for (int j = -layers_; base + (j + 0.5) * dp_ < z_top + kTiny; ++j)
-      fixed_.push_back({x, base + (j + 0.5) * dp_});
-  }
+  walls_.push_back({x_face, z_top, side});
+  for (int k = 0; k < layers_; ++k) wall_columns_.push_back(x_face + side * (k + 0.5) * dp_);
+  surfaces_.push_back({x_face, bed_.at(x_face), x_face, z_top});
 }
 
 void SceneBuilder::add_structure(const std::vector<std::array<double, 2>>& polygon) {
   structures_.push_back(polygon);
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++)
     surfaces_.push_back({polygon[j][0], polygon[j][1], polygon[i][0], polygon[i][1]});
-  double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
-  for (const auto& v : polygon) {
-    x0 = std::min(x0, v[0]);
-    x1 = std::max(x1, v[0]);
-    z0 = std::min(z0, v[1]);
-    z1 = std::max(z1, v[1]);
-  }
-  const long i0 = static_cast<long>(std::floor((x0 - lattice_x0_) / dp_)) - 1;
-  const long i1 = static_cast<long>(std::ceil((x1 - lattice_x0_) / dp_)) + 1;
-  const long j0 = static_cast<long>(std::floor(z0 / dp_)) - 1;
-  const long j1 = static_cast<long>(std::ceil(z1 / dp_)) + 1;
-  for (long i = i0; i <= i1; ++i)
-    for (long j = j0; j <= j1; ++j) {
-      const double x = lattice_x0_ + (i + 0.5) * dp_, z = (j + 0.5) * dp_;
-      if (!inside_polygon(polygon, x, z)) continue;
-      if (distance_to_polygon(polygon, x, z) > layers_ * dp_) continue;  // hollow inside
-      if (z < bed_.at(x) + 0.5 * dp_ - kTiny) continue;  // the bed layers are below
-      fixed_.push_back({x, z});
-    }
 }
 
-void SceneBuilder::add_fluid(double x_min, double x_max, double z_min, double z_max) {
-  const long i0 = static_cast<long>(std::ceil((x_min - lattice_x0_) / dp_ - kTiny));
-  const long i1 = static_cast<long>(std::floor((x_max - lattice_x0_) / dp_ + kTiny));  // exclusive
-  for (long i = i0; i < i1; ++i) {
-    const double x = lattice_x0_ + (i + 0.5) * dp_;
-    const double base = std::max(bed_.at(x), z_min);
-    // Every lattice cell whose centre lies below z_max: the column's surface
-    // base + count dp is z_max within dp/2 either way, zero on average over a
+void SceneBuilder::add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name) {
+  blocks_.push_back({x_min, x_max, z_min, z_max, std::move(name)});
+}
+
+// The lattice of add_fluid: columns at lattice_x0_ + (i + 1/2) dp, rows at
+// base + (j + 1/2) dz. Several blocks share one dz, that of the deepest
+// column over all of them; a shallower block rounds its rows to it.
+void SceneBuilder::lay_fluid() {
+  struct Column {
+    double x, base, z_max;
+  };
+  std::vector<Column> columns;
+  rows_ = FluidRows{};
+  fluid_.clear();
+  deepest_water_ = 0;
+  for (std::size_t b = 0; b < blocks_.size(); ++b) {
+    const FluidBlock& block = blocks_[b];
+    const long i0 = static_cast<long>(std::ceil((block.x_min - lattice_x0_) / dp_ - kTiny));
+    const long i1 = static_cast<long>(std::floor((block.x_max - lattice_x0_) / dp_ + kTiny));  // exclusive
+    for (long i = i0; i < i1; ++i) {
+      const double x = lattice_x0_ + (i + 0.5) * dp_;
+      const Column c{x, std::max(bed_.at(x), block.z_min), block.z_max};
+      if (c.z_max - c.base > rows_.depth) {
+        rows_.depth = c.z_max - c.base;
+        rows_.block = block.name;
+      }
+      columns.push_back(c);
+    }
+  }
+  if (rows_.depth <= 0) return;  // no water: finish() says so
+  const double whole_rows = rows_.depth / dp_;
+  rows_.rows = std::max(1L, std::lround(whole_rows));
+  rows_.spacing = std::fabs(whole_rows - double(rows_.rows)) < kTiny ? dp_ : rows_.depth / double(rows_.rows);
+  const double dz = rows_.spacing;
+  for (const Column& c : columns) {
+    // Every row whose centre lies below z_max: the column's surface
+    // base + count dz is z_max within dz/2 either way, zero on average over a
     // slope. (Whole cells only left a sloping beach's still water dp/2 low on
     // average: 5 mm, 0.11 H, at d/15 in cases/solitary_runup.)
-    const long count = static_cast<long>(std::floor((z_max - base) / dp_ + 0.5 - kTiny));
+    const long count = static_cast<long>(std::floor((c.z_max - c.base) / dz + 0.5 - kTiny));
     if (count <= 0) continue;
-    const double surface = base + count * dp_;
-    deepest_water_ = std::max(deepest_water_, surface - bed_.at(x));
-    for (long j = 0; j < count; ++j) fluid_.push_back({x, base + (j + 0.5) * dp_, surface});
+    const double surface = c.base + count * dz;
+    deepest_water_ = std::max(deepest_water_, surface - bed_.at(c.x));
+    for (long j = 0; j < count; ++j) fluid_.push_back({c.x, c.base + (j + 0.5) * dz, surface});
   }
 }
 
-Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
+// The fixed boundary on the fluid's lattice, rows dz apart like the fluid's:
+// every particle weighs rho0 dp dz (Scene::particle_mass), so a boundary
+// particle's volume m / rho0 is its lattice cell, as a fluid particle's is,
+// and a wall's rows face the fluid rows level with them. (Walls on dp rows
+// beside fluid on dz = 0.96 dp rows stirred still water at d/dp = 12.5 to
+// 0.013 sqrt(g d); on dz rows 0.003, as whole rows do.) In the order walls,
+// structures, bed, as added.
+void SceneBuilder::lay_boundary(double dz) {
+  fixed_.clear();
+  for (const Wall& w : walls_)
+    for (int k = 0; k < layers_; ++k) {
+      const double x = w.x_face + w.side * (k + 0.5) * dp_;
+      const double base = bed_.at(x);
+      for (int j = -layers_; base + (j + 0.5) * dz < w.z_top + kTiny; ++j)
+        fixed_.push_back({x, base + (j + 0.5) * dz});
+    }
+  for (const auto& polygon : structures_) {
+    double x0 = 1e300, x1 = -1e300, z0 = 1e300, z1 = -1e300;
+    for (const auto& v : polygon) {
+      x0 = std::min(x0, v[0]);
+      x1 = std::max(x1, v[0]);
+      z0 = std::min(z0, v[1]);
+      z1 = std::max(z1, v[1]);
+    }
+    const long i0 = static_cast<long>(std::floor((x0 - lattice_x0_) / dp_)) - 1;
+    const long i1 = static_cast<long>(std::ceil((x1 - lattice_x0_) / dp_)) + 1;
+    const long j0 = static_cast<long>(std::floor(z0 / dz)) - 1;
+    const long j1 = static_cast<long>(std::ceil(z1 / dz)) + 1;
+    for (long i = i0; i <= i1; ++i)
+      for (long j = j0; j <= j1; ++j) {
+        const double x = lattice_x0_ + (i + 0.5) * dp_, z = (j + 0.5) * dz;
+        if (!inside_polygon(polygon, x, z)) continue;
+        if (distance_to_polygon(polygon, x, z) > layers_ * dp_) continue;  // hollow inside
+        if (z < bed_.at(x) + 0.5 * dz - kTiny) continue;  // the bed layers are below
+        fixed_.push_back({x, z});
+      }
+  }
   // Bed columns on the lattice, except under walls (they carry their own).
   if (bed_from_ <= bed_to_) {
     const long i0 = static_cast<long>(std::floor((bed_from_ - lattice_x0_) / dp_));
@@ -190,9 +233,15 @@ Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
       const bool under_wall = std::any_of(wall_columns_.begin(), wall_columns_.end(),
                                           [&](double w) { return std::fabs(w - x) < 0.75 * dp_; });
       if (under_wall) continue;
-      for (int k = 0; k < layers_; ++k) fixed_.push_back({x, bed_.at(x) - (k + 0.5) * dp_});
+      for (int k = 0; k < layers_; ++k) fixed_.push_back({x, bed_.at(x) - (k + 0.5) * dz});
     }
   }
+}
+
+Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
+  lay_fluid();
+  if (fluid_.empty()) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
+  lay_boundary(rows_.spacing);
 
   // The bed surface over its extent, vertex by vertex.
   if (bed_from_ <= bed_to_) {
@@ -206,7 +255,6 @@ Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
 
   std::vector<std::array<double, 2>> boundary = fixed_;
   for (const auto& b : bodies_) boundary.insert(boundary.end(), b.rest.begin(), b.rest.end());
-  if (fluid_.empty()) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
 
   // Fluid overlapping a boundary particle or inside a structure is dropped.
   const PointHash hash(boundary, dp_);
@@ -227,6 +275,7 @@ Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
   Scene scene;
   scene.physics = physics;
   scene.particle_spacing = dp_;
+  scene.fluid_row_spacing = rows_.spacing;
   const double g = physics.gravity, rho0 = physics.reference_density;
   const double depth = physics.reference_depth > 0 ? physics.reference_depth : deepest_water_;
   scene.sound_speed = physics.coefsound * std::sqrt(g * depth);
@@ -379,6 +428,37 @@ BedProfile read_bed(const CaseTable& t, const CaseFile& file) {
   return bed;
 }
 
+std::string short_number(double value) {
+  std::ostringstream o;
+  o << std::setprecision(4) << value;
+  return o.str();
+}
+
+// The fluid rows for the summary where they are not dp apart, and a warning
+// where the stretch exceeds 5 % (fewer than 10 rows): such a lattice is far
+// from square, the kernel sums lose their accuracy.
+void describe_fluid_rows(const SceneBuilder::FluidRows& rows, double dp, CaseSetup& setup) {
+  if (rows.spacing == dp) return;
+  const double stretch = (rows.spacing - dp) / dp;
+  std::ostringstream o;
+  o << std::setprecision(4) << "fluid rows " << rows.spacing << " m apart (dp " << dp << " m stretched by "
+    << std::setprecision(2) << 100 * stretch << " % so that " << rows.rows << " rows fill the "
+    << std::setprecision(4) << rows.depth << " m deep still water of " << rows.block << ")";
+  setup.fluid_rows = o.str();
+  if (std::fabs(stretch) <= 0.05) return;
+  // The row counts around this one, and 10 rows (a stretch of 5 % at most).
+  std::string choices;
+  std::vector<long> counts{rows.rows - 1, rows.rows, rows.rows + 1};
+  if (rows.rows + 1 < 10) counts.push_back(10);
+  for (long n : counts)
+    if (n >= 1)
+      choices += (choices.empty() ? "" : ", ") + short_number(rows.depth / double(n)) + " (" + std::to_string(n) + " rows)";
+  setup.warnings.push_back(setup.case_path + ": [[fluid]] block " + rows.block + ": the fluid rows stretch dp by " +
+                           short_number(100 * stretch) + " % (" + std::to_string(rows.rows) + " rows of " +
+                           short_number(rows.spacing) + " m in its " + short_number(rows.depth) +
+                           " m deep still water); a dp of depth / rows keeps the lattice square: " + choices + " m");
+}
+
 }  // namespace
 
 PhysicsOptions read_physics(const CaseTable& t) {
@@ -494,6 +574,7 @@ CaseSetup load_case(const CaseFile& file) {
   if (fluids.empty()) root.fail("fluid", "at least one [[fluid]] block");
   std::vector<std::array<double, 4>> boxes;
   for (const CaseTable& t : fluids) {
+    const std::string block = "fluid[" + std::to_string(boxes.size()) + "]";
     const double fx0 = t.number("x_min", x_min), fx1 = t.number("x_max", x_max);
     const double fz0 = t.number("z_min", -std::numeric_limits<double>::infinity());
     const double fz1 = t.required_number("z_max");
@@ -505,7 +586,7 @@ CaseSetup load_case(const CaseFile& file) {
       if (fx0 < b[1] - kTiny && b[0] < fx1 - kTiny && std::max(fz0, -1e300) < b[3] - kTiny && b[2] < fz1 - kTiny)
         t.fail("x_min", "fluid blocks that do not overlap");
     boxes.push_back({fx0, fx1, fz0, fz1});
-    builder.add_fluid(fx0, fx1, fz0, fz1);
+    builder.add_fluid(fx0, fx1, fz0, fz1, block);
   }
 
   for (const CaseTable& t : root.tables("damping")) {
@@ -539,6 +620,7 @@ CaseSetup load_case(const CaseFile& file) {
   auto damping = std::move(setup.scene.damping);
   setup.scene = builder.finish(physics, top);
   setup.scene.damping = std::move(damping);
+  describe_fluid_rows(builder.fluid_rows(), dp, setup);
   for (const GaugeSpec& g : setup.gauges)
     if (g.x < setup.scene.x_min || g.x > setup.scene.x_max)
       throw InputError(input_message(file.file_name(), "gauge." + g.name + ".x", "a position inside the domain"));

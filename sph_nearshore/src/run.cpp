@@ -4,6 +4,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
+#include <iostream>
 #include <sstream>
 
 #include <omp.h>
@@ -54,8 +55,10 @@ std::string estimate(const CaseSetup& setup, int threads) {
   o << "particles: " << n << " (" << (n - s.boundary_count) << " fluid, " << s.boundary_count
     << " boundary of which " << moving << " moving)\n"
     << "dp " << s.particle_spacing << " m, h " << s.physics.coefh * std::sqrt(2.0) * s.particle_spacing
-    << " m, c0 " << s.sound_speed << " m/s\n"
-    << "memory: about " << std::setprecision(3) << n * kBytesPerParticle / 1048576.0 << " MiB\n"
+    << " m, c0 " << s.sound_speed << " m/s\n";
+  if (!setup.fluid_rows.empty()) o << setup.fluid_rows << "\n";
+  for (const std::string& w : setup.warnings) o << "warning: " << w << "\n";
+  o    << "memory: about " << std::setprecision(3) << n * kBytesPerParticle / 1048576.0 << " MiB\n"
     << "expected steps: about " << std::setprecision(6) << steps << " (dt about " << std::setprecision(3) << dt
     << " s for " << setup.duration << " s)\n"
     << "expected wall time on " << threads << " thread(s): about " << std::setprecision(3) << seconds
@@ -126,6 +129,7 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
                                          b.motion->describe() + ") which ends at " +
                                          std::to_string(b.motion->end_time()) + " s"));
   require_backend(setup.backend, setup.case_path + ": simulation.backend");
+  for (const std::string& w : setup.warnings) std::cerr << "sph_nearshore: warning: " << w << "\n";
   const double duration = setup.duration;
   const GaugeSampler sampler(setup.gauges, setup.bed);
   const bool restarted = !options.restart_path.empty();
@@ -142,6 +146,8 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
       {"case_text", setup.case_text},
       {"physics", setup.scene.physics.describe()},
       {"particle_spacing_m", std::to_string(setup.scene.particle_spacing)}};
+  if (setup.scene.fluid_row_spacing != setup.scene.particle_spacing)
+    attributes["fluid_row_spacing_m"] = std::to_string(setup.scene.fluid_row_spacing);
   if (restarted) attributes["history"] = restart.history + "\n" + attributes["history"];
   std::unique_ptr<GaugeFiles> gauge_files;
   if (!setup.gauges.empty()) gauge_files = std::make_unique<GaugeFiles>(options.output_directory, sampler, attributes);
@@ -270,6 +276,7 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
        << solver.backend_description() << "); particles: " << summary.fluid << " fluid ("
        << summary.removed << " removed), " << summary.boundary << " boundary ("
        << summary.moving_boundary << " moving); " << physics_text << bodies;
+  if (!setup.fluid_rows.empty()) line << "; " << setup.fluid_rows;
   if (checkpointed) line << "; resume with --restart " << checkpoint_path;
   summary.line = line.str();
   return summary;

@@ -72,7 +72,9 @@ Solver::Solver(Scene scene, ComputeBackend backend) : scene_(std::move(scene)) {
   scene_.particles = ParticleArrays{};
   const PhysicsOptions& ph = scene_.physics;
   smoothing_length_ = ph.coefh * std::sqrt(2.0) * scene_.particle_spacing;
-  mass_ = ph.reference_density * scene_.particle_spacing * scene_.particle_spacing;
+  if (!(scene_.particle_spacing > 0 && scene_.fluid_row_spacing > 0))
+    throw std::invalid_argument("Solver: a scene with particle_spacing and fluid_row_spacing > 0 expected");
+  mass_ = scene_.particle_mass();
   cells_.configure(scene_.x_min, scene_.x_max, scene_.z_min, scene_.z_max, 2.0 * smoothing_length_);
   const std::size_t n = p_.size();
   ax_.resize(n);

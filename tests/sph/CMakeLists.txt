@@ -13,3 +13,5 @@ add_dependencies(test_sph_units sph_nearshore)
 hycoast_add_gtest(test_sph_restart LABELS sph
   SOURCES test_sph_restart.cpp LIBRARIES hycoast_sph TIMEOUT 120)
 add_dependencies(test_sph_restart sph_nearshore)
+hycoast_add_gtest(test_sph_fluid_rows LABELS sph
+  SOURCES test_sph_fluid_rows.cpp LIBRARIES hycoast_sph TIMEOUT 120)

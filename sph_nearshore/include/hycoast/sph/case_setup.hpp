@@ -31,9 +31,10 @@ struct GaugeSpec {
   double x = 0, z = 0;  // z unused for elevation gauges
 };
 
-// Builds the particles of a scene: boundary layers on a lattice of spacing dp
-// following the bed, walls, structures and bodies; fluid columns following the
-// bed; hydrostatic initial density.
+// Builds the particles of a scene: fluid columns following the bed; boundary
+// layers following the bed, walls and structures on the fluid's lattice
+// (columns dp apart, rows dz apart: add_fluid); bodies; hydrostatic initial
+// density. Walls, structures and fluid are laid in finish().
 class SceneBuilder {
  public:
   // lattice_x0: x where the particle lattice starts (the left inner wall face).
@@ -56,8 +57,27 @@ class SceneBuilder {
   void add_wall(double x_face, double z_top, int side);
   // A closed polygon of boundary particles (hollow: `boundary_layers()` deep).
   void add_structure(const std::vector<std::array<double, 2>>& polygon);
-  // Fluid columns following the bed, from max(bed, z_min) up to z_max.
-  void add_fluid(double x_min, double x_max, double z_min, double z_max);
+  // A block of fluid columns following the bed, from max(bed, z_min) up to
+  // z_max; `name` labels it in messages. The particles are laid in finish(),
+  // once every block is known, on one lattice: columns dp apart, rows
+  // dz = D / N apart, D the deepest column of all blocks and N = round(D/dp)
+  // (>= 1), so that N rows fill that column's still water exactly (whole dp
+  // rows put a flat bed's surface up to dp/2 off: -20 mm at d = 2.5 m,
+  // dp = 0.04 m); dz = dp exactly where D is a whole number of dp (within
+  // 1e-9 dp). Every other column (a slope, a shallower block) holds the rows
+  // whose centres lie below its z_max: its surface is z_max within dz/2,
+  // zero on average over a slope. Every particle weighs rho0 dp dz
+  // (Scene::particle_mass), so the fluid mass is rho0 times the volume.
+  void add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name = "fluid");
+
+  // The vertical lattice of the fluid, known after finish().
+  struct FluidRows {
+    double spacing = 0;  // dz, m
+    long rows = 0;       // N rows in the deepest column
+    double depth = 0;    // D, m: that column's still-water depth
+    std::string block;   // the block holding it
+  };
+  const FluidRows& fluid_rows() const { return rows_; }
 
   // Lays the bed, removes fluid overlapping boundaries, sets hydrostatic
   // densities and hands the scene over; fluid above z_top is lost.
@@ -68,11 +88,22 @@ class SceneBuilder {
   struct Fluid {
     double x, z, surface;
   };
+  struct FluidBlock {
+    double x_min, x_max, z_min, z_max;
+    std::string name;
+  };
+  void lay_fluid();               // fluid_ and rows_ from blocks_ (add_fluid)
+  void lay_boundary(double dz);  // fixed_ from walls_, structures_ and the bed
   double dp_;
   int layers_;
   BedProfile bed_;
   double lattice_x0_ = 0;  // fluid and bed columns at lattice_x0_ + (i + 1/2) dp
   double bed_from_ = 1e300, bed_to_ = -1e300;
+  struct Wall {
+    double x_face, z_top;
+    int side;
+  };
+  std::vector<Wall> walls_;  // laid in finish(), on the rows of the fluid
   std::vector<double> wall_columns_;
   // Fluid-facing surfaces of the fixed boundary (x0, z0, x1, z1), for the mDBC
   // ghost nodes: the mirror of a particle across its nearest surface point.
@@ -85,7 +116,9 @@ class SceneBuilder {
   };
   std::vector<PendingBody> bodies_;
   std::vector<std::vector<std::array<double, 2>>> structures_;
+  std::vector<FluidBlock> blocks_;
   std::vector<Fluid> fluid_;
+  FluidRows rows_;
   double deepest_water_ = 0;
 };
 
@@ -98,6 +131,12 @@ struct CaseSetup {
   double gauge_interval = 0;     // s
   std::vector<GaugeSpec> gauges;
   ComputeBackend backend = ComputeBackend::kCpu;  // [simulation] backend = "cpu" | "cuda"
+  // The fluid rows where they are not dp apart (SceneBuilder::add_fluid), for
+  // the run's summary and --estimate; empty where they are.
+  std::string fluid_rows;
+  // Doubts about the case that do not stop it: printed on stderr before the
+  // run and by --estimate.
+  std::vector<std::string> warnings;
 };
 
 // Reads and checks the case file; every problem is an InputError naming the

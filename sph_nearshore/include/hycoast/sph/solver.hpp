@@ -43,7 +43,12 @@ struct Body {
 // Everything the solver starts from (built by the case loader).
 struct Scene {
   PhysicsOptions physics;
-  double particle_spacing = 0;  // dp, m
+  double particle_spacing = 0;  // dp, m: the lattice of boundary and fluid columns
+  // dz, m: the fluid's rows, stretched from dp so that they fill the still
+  // water exactly (SceneBuilder::add_fluid); dp where the depth is whole dp.
+  double fluid_row_spacing = 0;
+  // The one particle mass of the scene, rho0 dp dz (kg per m of width).
+  double particle_mass() const { return physics.reference_density * particle_spacing * fluid_row_spacing; }
   ParticleArrays particles;
   int boundary_count = 0;
   std::vector<Body> bodies;  // cover [0, boundary_count) contiguously
