@@ -9,10 +9,12 @@
 // reported with the dp values that avoid it.
 #include <gtest/gtest.h>
 
+#include <netcdf.h>
 #include <omp.h>
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <iostream>
 #include <map>
 #include <sstream>
@@ -207,4 +209,54 @@ TEST(SphFluidRows, StretchBeyondFivePercentIsReportedWithBetterSpacings) {
   EXPECT_TRUE(fine.warnings.empty());
   EXPECT_NE(fine.fluid_rows.find("fluid rows 0.03846 m apart (dp 0.04 m stretched by -3.8 %"), std::string::npos)
       << fine.fluid_rows;
+}
+
+TEST(SphFluidRows, StretchedSceneRestartsBitIdenticalAndSaysItsRows) {
+  // A checkpoint holds positions, not the mass: the restart rebuilds the
+  // scene from the case, rows and mass included, and continues bit for bit.
+  omp_set_num_threads(1);
+  std::string text = tank(0.5, 0.04, "mdbc");
+  text.replace(text.find("duration = 1.0"), 14, "duration = 0.2");
+  text += "[output]\ngauge_interval = 0.02\n";
+  const std::string root = std::string(HYCOAST_BINARY_DIR) + "/tests/sph/fluid_rows_restart";
+  std::filesystem::remove_all(root);
+  auto run = [&](const std::string& out, std::int64_t steps, const std::string& restart) {
+    RunOptions options;
+    options.output_directory = root + "/" + out;
+    options.quiet = true;
+    options.checkpoint_after_steps = steps;
+    options.restart_path = restart;
+    return run_case(sph_test::setup_from_text(text), options);
+  };
+  const RunSummary straight = run("straight", 0, "");
+  const RunSummary first = run("segments", 200, "");
+  ASSERT_TRUE(first.checkpointed);
+  const RunSummary second = run("segments", 0, first.checkpoint_path);
+  EXPECT_FALSE(second.checkpointed);
+  EXPECT_EQ(second.steps, straight.steps);
+  EXPECT_EQ(second.interactions, straight.interactions);
+  EXPECT_NE(straight.line.find("; fluid rows 0.03846 m apart"), std::string::npos) << straight.line;
+  auto column_mass = [&](const std::string& out) {
+    const std::string path = root + "/" + out + "/gauges_elevation.nc";
+    int id = -1, var = -1;
+    std::size_t length = 0;
+    EXPECT_EQ(nc_open(path.c_str(), NC_NOWRITE, &id), NC_NOERR) << path;
+    EXPECT_EQ(nc_inq_varid(id, "column_mass_elevation", &var), NC_NOERR);
+    EXPECT_EQ(nc_inq_attlen(id, NC_GLOBAL, "fluid_row_spacing_m", &length), NC_NOERR) << path;
+    int dims[2];
+    std::size_t n[2] = {0, 0};
+    nc_inq_vardimid(id, var, dims);
+    nc_inq_dimlen(id, dims[0], &n[0]);
+    nc_inq_dimlen(id, dims[1], &n[1]);
+    std::vector<double> values(n[0] * n[1]);
+    nc_get_var_double(id, var, values.data());
+    nc_close(id);
+    return values;
+  };
+  const std::vector<double> a = column_mass("straight"), b = column_mass("segments");
+  EXPECT_EQ(a.size(), 2u * 11u);
+  EXPECT_TRUE(a == b) << "the continued run's column-mass elevation differs from the uninterrupted run's";
+  double worst = 0;
+  for (double eta : a) worst = std::max(worst, std::fabs(eta));
+  EXPECT_LT(worst, 0.04 / 10);
 }
