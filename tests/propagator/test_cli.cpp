@@ -97,6 +97,21 @@ TEST(Cli, SmallRunWritesOutputsAndSummary) {
   EXPECT_FALSE(has_partial(dir));
 }
 
+TEST(Cli, SummaryGivesTheCellsOfEachRun) {
+  // An incident-only point beside gauges: the full flume runs, then the
+  // incident-only domain (flat bed and sponge behind x = 6 m), each with its
+  // own cell count; the summary names both, in that order.
+  const fs::path dir = scratch("two_runs");
+  std::string text = kGoodCase;
+  text.replace(text.find("incident_only = false"), 21, "incident_only = true");
+  text += "name = \"mb\"\n";
+  write(dir / "case.toml", text);
+  const Result r = run(dir, "case.toml -q");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("2 runs, 200 (full flume) + "), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" (incident-only mb) cells x 2 layers"), std::string::npos) << r.out;
+}
+
 struct BadCase {
   const char* name;
   std::string from, to;  // replace `from` by `to` in the good case

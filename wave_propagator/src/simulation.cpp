@@ -91,13 +91,19 @@ boundary::Header boundary_header(const CaseSettings& settings, const RunOptions&
 }  // namespace
 
 std::string RunSummary::line() const {
-  char text[512];
+  // "392 cells", or for several runs "392 (full flume) + 560 (incident-only mb) cells".
+  std::string cell_counts;
+  for (std::size_t i = 0; i < cells.size(); ++i) {
+    cell_counts += (i ? " + " : "") + std::to_string(cells[i]);
+    if (cells.size() > 1) cell_counts += " (" + domains[i] + ")";
+  }
+  char text[640];
   const double rate = wall > 0.0 ? steps / wall : 0.0;
   const double cost = cell_layer_steps > 0 ? 1e9 * wall / cell_layer_steps : 0.0;
   std::snprintf(text, sizeof text,
-                "wave_propagator: %d run%s, %d cells x %d layers, %ld steps, %.6g s simulated, wall %.3f s "
+                "wave_propagator: %d run%s, %s cells x %d layers, %ld steps, %.6g s simulated, wall %.3f s "
                 "(%.0f steps/s, %.1f ns per cell-layer-step); effects: %s",
-                runs, runs == 1 ? "" : "s", cells, layers, steps, simulated, wall, rate, cost, effects.c_str());
+                runs, runs == 1 ? "" : "s", cell_counts.c_str(), layers, steps, simulated, wall, rate, cost, effects.c_str());
   return text;
 }
 
@@ -108,12 +114,13 @@ RunSummary run_case(const CaseSettings& settings, const RunOptions& options) {
   const double duration = settings.model.time.duration;
   RunSummary summary;
   summary.simulated = duration;
-  auto account = [&summary](const DomainRun& run) {
+  auto account = [&summary](const std::string& domain, const DomainRun& run) {
     ++summary.runs;
+    summary.domains.push_back(domain);
     summary.steps += run.steps;
     summary.cell_layer_steps += run.steps * static_cast<long>(run.cells) * run.layers;
     summary.wall += run.wall;
-    summary.cells = run.cells;
+    summary.cells.push_back(run.cells);
     summary.layers = run.layers;
     summary.effects = run.effects;
   };
@@ -152,7 +159,7 @@ RunSummary run_case(const CaseSettings& settings, const RunOptions& options) {
           join(directory, p->file), boundary_header(settings, options, {p}, 0.0, 0.0), solver, out.interval,
           duration));
     }
-    account(run_domain(solver, outputs, "wave_propagator", options.quiet));
+    account("full flume", run_domain(solver, outputs, "wave_propagator", options.quiet));
   }
   for (const HybridizationPoint* p : incident_points) {
     const double local_depth = -settings.model.bathymetry.bed_at(p->x);
@@ -165,7 +172,8 @@ RunSummary run_case(const CaseSettings& settings, const RunOptions& options) {
     outputs.push_back(std::make_unique<BoundaryOutput>(join(directory, p->file),
                                                        boundary_header(settings, options, {p}, flat, sponge),
                                                        solver, out.interval, duration));
-    account(run_domain(solver, outputs, "wave_propagator [incident-only " + p->name + "]", options.quiet));
+    account("incident-only " + p->name,
+            run_domain(solver, outputs, "wave_propagator [incident-only " + p->name + "]", options.quiet));
   }
   return summary;
 }

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "hycoast/propagator/case_settings.hpp"
 
@@ -19,13 +20,15 @@ struct RunOptions {
 
 struct RunSummary {
   int runs = 0;
-  int cells = 0, layers = 0;  // of the full-flume run (or the last run)
-  long steps = 0;             // all runs
-  long cell_layer_steps = 0;  // sum over runs of cells x layers x steps
-  double simulated = 0.0;     // s per run
-  double wall = 0.0;          // s, all runs
+  std::vector<int> cells;            // of each run, in the order they ran
+  std::vector<std::string> domains;  // "full flume" or "incident-only NAME", the same order
+  int layers = 0;
+  long steps = 0;                    // all runs
+  long cell_layer_steps = 0;         // sum over runs of cells x layers x steps
+  double simulated = 0.0;            // s per run
+  double wall = 0.0;                 // s, all runs
   std::string effects;
-  std::string line() const;   // the one-line summary printed at the end
+  std::string line() const;          // the one-line summary printed at the end
 };
 
 RunSummary run_case(const CaseSettings& settings, const RunOptions& options);
