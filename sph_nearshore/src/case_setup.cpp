@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "hycoast/boundary_file.hpp"
@@ -113,12 +114,13 @@ void SceneBuilder::require_bed(double x0, double x1) {
   bed_to_ = std::max(bed_to_, std::max(x0, x1));
 }
 
-std::vector<std::array<double, 2>> SceneBuilder::paddle_columns(double x_face, double z_top) const {
+std::vector<std::array<double, 2>> SceneBuilder::paddle_columns(double x_face, double z_top) {
+  const double dz = fluid_row_spacing();
   std::vector<std::array<double, 2>> rest;
   for (int k = 0; k < layers_; ++k) {
     const double x = x_face - (k + 0.5) * dp_;
     const double base = bed_.at(x);
-    for (int j = 0; base + (j + 0.5) * dp_ < z_top + kTiny; ++j) rest.push_back({x, base + (j + 0.5) * dp_});
+    for (int j = 0; base + (j + 0.5) * dz < z_top + kTiny; ++j) rest.push_back({x, base + (j + 0.5) * dz});
   }
   return rest;
 }
@@ -141,50 +143,64 @@ void SceneBuilder::add_structure(const std::vector<std::array<double, 2>>& polyg
 }
 
 void SceneBuilder::add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name) {
+  if (rows_used_) throw std::logic_error("SceneBuilder: a fluid block after the bodies took the fluid rows");
   blocks_.push_back({x_min, x_max, z_min, z_max, std::move(name)});
 }
 
 // The lattice of add_fluid: columns at lattice_x0_ + (i + 1/2) dp, rows at
 // base + (j + 1/2) dz. Several blocks share one dz, that of the deepest
 // column over all of them; a shallower block rounds its rows to it.
-void SceneBuilder::lay_fluid() {
-  struct Column {
-    double x, base, z_max;
-  };
-  std::vector<Column> columns;
-  rows_ = FluidRows{};
-  fluid_.clear();
-  deepest_water_ = 0;
-  for (std::size_t b = 0; b < blocks_.size(); ++b) {
-    const FluidBlock& block = blocks_[b];
+template <class F>
+void SceneBuilder::for_each_fluid_column(F&& f) const {
+  for (const FluidBlock& block : blocks_) {
     const long i0 = static_cast<long>(std::ceil((block.x_min - lattice_x0_) / dp_ - kTiny));
     const long i1 = static_cast<long>(std::floor((block.x_max - lattice_x0_) / dp_ + kTiny));  // exclusive
     for (long i = i0; i < i1; ++i) {
       const double x = lattice_x0_ + (i + 0.5) * dp_;
-      const Column c{x, std::max(bed_.at(x), block.z_min), block.z_max};
-      if (c.z_max - c.base > rows_.depth) {
-        rows_.depth = c.z_max - c.base;
-        rows_.block = block.name;
-      }
-      columns.push_back(c);
+      f(block, x, std::max(bed_.at(x), block.z_min));
     }
   }
-  if (rows_.depth <= 0) return;  // no water: finish() says so
-  const double whole_rows = rows_.depth / dp_;
-  rows_.rows = std::max(1L, std::lround(whole_rows));
-  rows_.spacing = std::fabs(whole_rows - double(rows_.rows)) < kTiny ? dp_ : rows_.depth / double(rows_.rows);
+}
+
+SceneBuilder::FluidRows SceneBuilder::compute_rows() const {
+  FluidRows rows;
+  for_each_fluid_column([&](const FluidBlock& block, double, double base) {
+    if (block.z_max - base > rows.depth) {
+      rows.depth = block.z_max - base;
+      rows.block = block.name;
+    }
+  });
+  if (rows.depth <= 0) return rows;  // no water: finish() says so
+  const double whole_rows = rows.depth / dp_;
+  rows.rows = std::max(1L, std::lround(whole_rows));
+  rows.spacing = std::fabs(whole_rows - double(rows.rows)) < kTiny ? dp_ : rows.depth / double(rows.rows);
+  return rows;
+}
+
+double SceneBuilder::fluid_row_spacing() {
+  rows_ = compute_rows();
+  if (!(rows_.spacing > 0)) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
+  rows_used_ = true;
+  return rows_.spacing;
+}
+
+void SceneBuilder::lay_fluid() {
+  rows_ = compute_rows();
+  fluid_.clear();
+  deepest_water_ = 0;
+  if (!(rows_.spacing > 0)) return;
   const double dz = rows_.spacing;
-  for (const Column& c : columns) {
+  for_each_fluid_column([&](const FluidBlock& block, double x, double base) {
     // Every row whose centre lies below z_max: the column's surface
     // base + count dz is z_max within dz/2 either way, zero on average over a
     // slope. (Whole cells only left a sloping beach's still water dp/2 low on
     // average: 5 mm, 0.11 H, at d/15 in cases/solitary_runup.)
-    const long count = static_cast<long>(std::floor((c.z_max - c.base) / dz + 0.5 - kTiny));
-    if (count <= 0) continue;
-    const double surface = c.base + count * dz;
-    deepest_water_ = std::max(deepest_water_, surface - bed_.at(c.x));
-    for (long j = 0; j < count; ++j) fluid_.push_back({c.x, c.base + (j + 0.5) * dz, surface});
-  }
+    const long count = static_cast<long>(std::floor((block.z_max - base) / dz + 0.5 - kTiny));
+    if (count <= 0) return;
+    const double surface = base + count * dz;
+    deepest_water_ = std::max(deepest_water_, surface - bed_.at(x));
+    for (long j = 0; j < count; ++j) fluid_.push_back({x, base + (j + 0.5) * dz, surface});
+  });
 }
 
 // The fixed boundary on the fluid's lattice, rows dz apart like the fluid's:
@@ -563,13 +579,7 @@ CaseSetup load_case(const CaseFile& file) {
   if (left_wall) builder.add_wall(x_min, wall_top, -1);
   if (right_wall) builder.add_wall(x_max, wall_top, +1);
 
-  for (const CaseTable& t : root.tables("structure")) {
-    const auto polygon = t.pairs("polygon");
-    if (polygon.size() < 3) t.fail("polygon", "a closed polygon of at least 3 [x, z] points");
-    builder.add_structure(polygon);
-  }
-  create_prescribed_bodies(root, file, builder, wall_top);
-
+  // The fluid first: the bodies take its rows (add_fluid).
   const auto fluids = root.tables("fluid");
   if (fluids.empty()) root.fail("fluid", "at least one [[fluid]] block");
   std::vector<std::array<double, 4>> boxes;
@@ -588,6 +598,13 @@ CaseSetup load_case(const CaseFile& file) {
     boxes.push_back({fx0, fx1, fz0, fz1});
     builder.add_fluid(fx0, fx1, fz0, fz1, block);
   }
+
+  for (const CaseTable& t : root.tables("structure")) {
+    const auto polygon = t.pairs("polygon");
+    if (polygon.size() < 3) t.fail("polygon", "a closed polygon of at least 3 [x, z] points");
+    builder.add_structure(polygon);
+  }
+  create_prescribed_bodies(root, file, builder, wall_top);
 
   for (const CaseTable& t : root.tables("damping")) {
     DampingZone zone;

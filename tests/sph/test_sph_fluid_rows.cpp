@@ -192,6 +192,38 @@ z_max = 0.1
   EXPECT_LT(worst_bed, 1e-9);
 }
 
+TEST(SphFluidRows, PistonPaddleStandsOnTheFluidRows) {
+  // The tank's left wall replaced by a piston at rest: its paddle rows are
+  // level with the fluid's (bed + (j + 1/2) dz), and the water stays still.
+  omp_set_num_threads(1);
+  const double depth = 0.5, dz = depth / 13;
+  std::string text = tank(depth, 0.04, "dbc");
+  text.replace(text.find("[domain]\n"), 9, "[domain]\nleft_wall = false\n");
+  text += "[[piston]]\nx = 0.0\nstroke = 0.0\nperiod = 1.0\n";
+  CaseSetup setup = sph_test::setup_from_text(text);
+  ASSERT_EQ(setup.scene.bodies.size(), 2u);
+  const Body& paddle = setup.scene.bodies[1];
+  double worst_row = 0;
+  for (double z : paddle.rest_z) {
+    const double rows_up = (z + depth) / dz - 0.5;
+    worst_row = std::max(worst_row, std::fabs(rows_up - std::round(rows_up)));
+  }
+  EXPECT_LT(worst_row, 1e-9);
+  Solver solver(std::move(setup.scene));
+  const int fluid = solver.fluid_count();
+  double worst_speed = 0;
+  while (solver.time() < 1.0 - 1e-12) {
+    solver.step(1.0 - solver.time());
+    if (solver.steps() % 50) continue;
+    const auto& p = solver.particles();
+    for (int i = solver.boundary_count(); i < solver.particle_count(); ++i)
+      worst_speed = std::max(worst_speed, std::hypot(p.vx[i], p.vz[i]) / std::sqrt(kG * depth));
+  }
+  std::cout << "piston at rest, d/dp = 12.5: max speed / sqrt(g d) " << worst_speed << "\n";
+  EXPECT_LT(worst_speed, 0.01);
+  EXPECT_EQ(solver.fluid_count(), fluid);
+}
+
 TEST(SphFluidRows, StretchBeyondFivePercentIsReportedWithBetterSpacings) {
   // dp = 0.15 m in 0.5 m of water: 3 rows of 0.1667 m, 11 % from dp.
   const CaseSetup setup = sph_test::setup_from_text(tank(0.5, 0.15, "dbc"), "coarse.toml");

@@ -45,8 +45,9 @@ class SceneBuilder {
   const BedProfile& bed() const { return bed_; }
 
   // Rest positions of a vertical paddle of `boundary_layers()` columns behind
-  // (on the -x side of) the face at x_face, from just above the bed to z_top.
-  std::vector<std::array<double, 2>> paddle_columns(double x_face, double z_top) const;
+  // (on the -x side of) the face at x_face, from just above the bed to z_top,
+  // on the fluid's rows (the fluid blocks must be added first).
+  std::vector<std::array<double, 2>> paddle_columns(double x_face, double z_top);
   // A body moving as `motion` (PrescribedMotion) made of these rest positions.
   void add_body(std::string name, const std::vector<std::array<double, 2>>& rest,
                 std::unique_ptr<PrescribedMotion> motion);
@@ -67,7 +68,10 @@ class SceneBuilder {
   // 1e-9 dp). Every other column (a slope, a shallower block) holds the rows
   // whose centres lie below its z_max: its surface is z_max within dz/2,
   // zero on average over a slope. Every particle weighs rho0 dp dz
-  // (Scene::particle_mass), so the fluid mass is rho0 times the volume.
+  // (Scene::particle_mass), so the fluid mass is rho0 times the volume; the
+  // walls, bed, structures and paddles are laid on the same rows, so a
+  // boundary particle's volume is its lattice cell too. (The coupling's
+  // moving boundary keeps its own rows dp apart, moving_boundary.cpp.)
   void add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name = "fluid");
 
   // The vertical lattice of the fluid, known after finish().
@@ -78,6 +82,10 @@ class SceneBuilder {
     std::string block;   // the block holding it
   };
   const FluidRows& fluid_rows() const { return rows_; }
+  // dz of the blocks added so far, for a body laid on the fluid's rows
+  // (InputError where they hold no water); adding a block after it is a
+  // std::logic_error.
+  double fluid_row_spacing();
 
   // Lays the bed, removes fluid overlapping boundaries, sets hydrostatic
   // densities and hands the scene over; fluid above z_top is lost.
@@ -92,6 +100,9 @@ class SceneBuilder {
     double x_min, x_max, z_min, z_max;
     std::string name;
   };
+  template <class F>
+  void for_each_fluid_column(F&& f) const;  // f(block, x, base) for every lattice column of every block
+  FluidRows compute_rows() const;
   void lay_fluid();               // fluid_ and rows_ from blocks_ (add_fluid)
   void lay_boundary(double dz);  // fixed_ from walls_, structures_ and the bed
   double dp_;
@@ -119,6 +130,7 @@ class SceneBuilder {
   std::vector<FluidBlock> blocks_;
   std::vector<Fluid> fluid_;
   FluidRows rows_;
+  bool rows_used_ = false;  // a body took the rows: no more fluid blocks
   double deepest_water_ = 0;
 };
 
