@@ -179,57 +179,71 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
   const bool use_record_mean =
       options_.drift == DriftRemoval::record_mean ||
       (options_.drift == DriftRemoval::running_mean && drift_window_ <= 0.0);  // no periods found
+  // The slow part of a row's velocity series, which drift removal takes away:
+  // the mean over the part of the record the SPH run uses, [0, end], or a
+  // centred box filter of width drift_window (shortened at the record's ends).
+  auto slow_part = [&](const std::vector<double>& series) {
+    const boundary::CumulativeIntegral velocity(file_time, [&](std::size_t n) { return series[n]; });
+    std::vector<double> slow(records);
+    for (std::size_t n = 0; n < records; ++n) {
+      const double a = use_record_mean ? 0.0 : std::max(file_time.front(), file_time[n] - 0.5 * drift_window_);
+      const double b = use_record_mean ? file_time.back()
+                                       : std::min(file_time.back(), file_time[n] + 0.5 * drift_window_);
+      slow[n] = (velocity.at(b) - velocity.at(a)) / (b - a);
+    }
+    return slow;
+  };
   if (options_.drift != DriftRemoval::none) {
-    std::vector<double> series(records), corrected(records);
+    std::vector<double> series(records);
     for (std::size_t j = 0; j < levels; ++j) {
       for (std::size_t n = 0; n < records; ++n) series[n] = smooth[n * levels + j];
-      const boundary::CumulativeIntegral velocity(file_time, [&](std::size_t n) { return series[n]; });
-      if (use_record_mean) {
-        // Mean over the part of the record the SPH run uses, [0, end].
-        const double mean = (velocity.at(file_time.back()) - velocity.at(0.0)) / file_time.back();
-        for (std::size_t n = 0; n < records; ++n) smooth[n * levels + j] -= mean;
-      } else {
-        // Centred box filter of width drift_window, shortened at the record's ends.
-        for (std::size_t n = 0; n < records; ++n) {
-          const double a = std::max(file_time.front(), file_time[n] - 0.5 * drift_window_);
-          const double b = std::min(file_time.back(), file_time[n] + 0.5 * drift_window_);
-          corrected[n] = series[n] - (velocity.at(b) - velocity.at(a)) / (b - a);
-        }
-        for (std::size_t n = 0; n < records; ++n) smooth[n * levels + j] = corrected[n];
-      }
+      const std::vector<double> slow = slow_part(series);
+      for (std::size_t n = 0; n < records; ++n) smooth[n * levels + j] -= slow[n];
     }
   }
   if (use_record_mean && options_.drift == DriftRemoval::running_mean) options_.drift = DriftRemoval::record_mean;
 
-  // 4. Sampling at the face: per row, dX/dt = u(t - X / c) from X(0) = 0
-  // (RK4, four substeps per record interval, u linear between records as
-  // everywhere), and u(t_n - X(t_n) / c) replaces u(t_n) at the records the
-  // run uses (moving_boundary.hpp).
+  // 4. Sampling at the face: per row, dX/dt = u(t - X / c) - m(t) from X(0) = 0
+  // (RK4, four substeps per record interval, u and m linear between records as
+  // everywhere), and u(t_n - X(t_n) / c) - m(t_n) replaces u(t_n) at the records
+  // the run uses (moving_boundary.hpp). m is the slow part (step 3's filter) of
+  // the face-sampled velocity: in periodic waves u(t - X/c) has a mean, the
+  // piston's second-order mass flux <X du/dt> / c, which would carry the row
+  // away (3 m in 36 s at the paper's scale) as the drift control is meant to
+  // prevent. m is found by fixed-point passes, each from the last pass's face
+  // velocity; with drift = "none", m = 0 and one pass solves the ODE as it is.
   face_celerity_ = 0.0;
   if (options_.sample_at_face) {
     face_celerity_ = std::sqrt(header.provenance.gravity * (station_depth_ + eta_max));
     const double c = face_celerity_;
-    std::vector<double> series(records);
+    const int passes = options_.drift == DriftRemoval::none ? 1 : 3;
+    std::vector<double> series(records), face(records), slow(records);
     for (std::size_t j = 0; j < levels; ++j) {
       for (std::size_t n = 0; n < records; ++n) series[n] = smooth[n * levels + j];
-      // u of the row at SPH time s (clamped to the record).
-      auto u_at = [&](double s) {
+      // Linear in time between records, clamped to the record.
+      auto linear = [&](const std::vector<double>& values, double s) {
         const boundary::TimeInterval at =
             boundary::locate_time(file_time, std::clamp(s, file_time.front(), file_time.back()));
-        return (1.0 - at.weight) * series[at.index] + at.weight * series[at.index + 1];
+        return (1.0 - at.weight) * values[at.index] + at.weight * values[at.index + 1];
       };
-      auto rate = [&](double t, double x) { return u_at(t - x / c); };
-      double t = 0.0, x = 0.0;
-      for (std::size_t n = first_used + 1; n < records; ++n) {
-        const int substeps = 4;
-        const double h = (file_time[n] - t) / substeps;
-        for (int k = 0; k < substeps; ++k, t += h) {
-          const double k1 = rate(t, x), k2 = rate(t + 0.5 * h, x + 0.5 * h * k1);
-          const double k3 = rate(t + 0.5 * h, x + 0.5 * h * k2), k4 = rate(t + h, x + h * k3);
-          x += h * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+      std::fill(slow.begin(), slow.end(), 0.0);
+      for (int pass = 0; pass < passes; ++pass) {
+        if (pass > 0) slow = slow_part(face);
+        auto rate = [&](double t, double x) { return linear(series, t - x / c) - linear(slow, t); };
+        double t = 0.0, x = 0.0;
+        face = series;  // records before SPH time 0 keep the velocity at x_h
+        for (std::size_t n = first_used + 1; n < records; ++n) {
+          const int substeps = 4;
+          const double h = (file_time[n] - t) / substeps;
+          for (int k = 0; k < substeps; ++k, t += h) {
+            const double k1 = rate(t, x), k2 = rate(t + 0.5 * h, x + 0.5 * h * k1);
+            const double k3 = rate(t + 0.5 * h, x + 0.5 * h * k2), k4 = rate(t + h, x + h * k3);
+            x += h * (k1 + 2.0 * k2 + 2.0 * k3 + k4) / 6.0;
+          }
+          t = file_time[n];
+          face[n] = linear(series, t - x / c);  // the uncorrected face velocity, for the next pass's m
+          smooth[n * levels + j] = face[n] - slow[n];
         }
-        t = file_time[n];
-        smooth[n * levels + j] = rate(t, x);
       }
     }
   }

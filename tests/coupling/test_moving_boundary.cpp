@@ -239,6 +239,29 @@ TEST(MovingBoundary, DriftStaysBoundedOverFiftyPeriods) {
   }
 }
 
+// Sampled at its face (u(x_h + X, t) = u(x_h, t - X/c)), a row in periodic
+// waves gains the piston's second-order mean velocity <X du/dt> / c; the drift
+// control must act on that velocity too, or the row walks off (here about
+// U^2 / 2c = 1.6 mm/s, 6 dp over the 50 periods).
+TEST(MovingBoundary, DriftStaysBoundedWhenSampledAtTheFace) {
+  const LinearWave wave;
+  const double dp = wave.depth / 20.0;
+  const BoundaryData data = drifting_wave(wave, 50.0);
+  const double stroke = 0.5 * wave.height / std::tanh(wave.k() * wave.depth);
+  auto options = options_for(dp, wave.depth);
+  options.sample_at_face = true;
+  options.drift = DriftRemoval::running_mean;
+  const MovingBoundary mb(data, options);
+  EXPECT_GT(mb.face_celerity(), 0.0);
+  EXPECT_LT(mb.max_excursion(), stroke + 2.0 * dp) << mb.describe();
+  for (std::size_t j = 0; j < mb.level_count(); ++j) {
+    double mean = 0.0;
+    const int samples = 1000;
+    for (int i = 0; i < samples; ++i) mean += mb.displacement(j, mb.end_time() - 10.0 * wave.period * i / samples);
+    EXPECT_LT(std::abs(mean / samples), 0.5 * dp) << "row " << j;
+  }
+}
+
 TEST(MovingBoundary, SmoothedRowsNeverTearApart) {
   const LinearWave wave;
   const double dp = wave.depth / 20.0;

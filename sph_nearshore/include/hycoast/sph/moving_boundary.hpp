@@ -27,6 +27,10 @@
 //     its volume V, a wave with 16 % less volume; at the face it pushes V (the
 //     Goring stroke V/d). Per row, dX/dt = u_j(t - X/c) is integrated by
 //     RK4 (four substeps per record) and u_j(t_n - X_n/c) replaces u_j(t_n).
+//     With drift control on, the slow part m(t) of that face velocity (step
+//     3's filter) is removed inside the ODE, dX/dt = u_j(t - X/c) - m(t): in
+//     periodic waves the face velocity has a mean, the piston's second-order
+//     mass flux <X du/dt> / c, that would otherwise carry the row away.
 //  5. Ramp-up: a half-cosine factor over the first `ramp_duration` seconds.
 // The result is one value per record and level; between records the velocity
 // is linear in time (the file's own time interpolation), and the displacement
