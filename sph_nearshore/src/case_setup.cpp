@@ -7,7 +7,6 @@
 #include <limits>
 #include <map>
 #include <sstream>
-#include <stdexcept>
 #include <unordered_map>
 
 #include "hycoast/boundary_file.hpp"
@@ -114,8 +113,16 @@ void SceneBuilder::require_bed(double x0, double x1) {
   bed_to_ = std::max(bed_to_, std::max(x0, x1));
 }
 
-std::vector<std::array<double, 2>> SceneBuilder::paddle_columns(double x_face, double z_top) {
-  const double dz = fluid_row_spacing();
+void SceneBuilder::add_body(std::string name, const std::vector<std::array<double, 2>>& rest,
+                            std::unique_ptr<PrescribedMotion> motion) {
+  bodies_.push_back({std::move(name), rest, std::move(motion), false, 0.0, 0.0});
+}
+
+void SceneBuilder::add_paddle(std::string name, double x_face, double z_top, std::unique_ptr<PrescribedMotion> motion) {
+  bodies_.push_back({std::move(name), {}, std::move(motion), true, x_face, z_top});
+}
+
+std::vector<std::array<double, 2>> SceneBuilder::paddle_columns(double x_face, double z_top, double dz) const {
   std::vector<std::array<double, 2>> rest;
   for (int k = 0; k < layers_; ++k) {
     const double x = x_face - (k + 0.5) * dp_;
@@ -123,11 +130,6 @@ std::vector<std::array<double, 2>> SceneBuilder::paddle_columns(double x_face, d
     for (int j = 0; base + (j + 0.5) * dz < z_top + kTiny; ++j) rest.push_back({x, base + (j + 0.5) * dz});
   }
   return rest;
-}
-
-void SceneBuilder::add_body(std::string name, const std::vector<std::array<double, 2>>& rest,
-                            std::unique_ptr<PrescribedMotion> motion) {
-  bodies_.push_back({std::move(name), rest, std::move(motion)});
 }
 
 void SceneBuilder::add_wall(double x_face, double z_top, int side) {
@@ -143,7 +145,6 @@ void SceneBuilder::add_structure(const std::vector<std::array<double, 2>>& polyg
 }
 
 void SceneBuilder::add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name) {
-  if (rows_used_) throw std::logic_error("SceneBuilder: a fluid block after the bodies took the fluid rows");
   blocks_.push_back({x_min, x_max, z_min, z_max, std::move(name)});
 }
 
@@ -175,13 +176,6 @@ SceneBuilder::FluidRows SceneBuilder::compute_rows() const {
   rows.rows = std::max(1L, std::lround(whole_rows));
   rows.spacing = std::fabs(whole_rows - double(rows.rows)) < kTiny ? dp_ : rows.depth / double(rows.rows);
   return rows;
-}
-
-double SceneBuilder::fluid_row_spacing() {
-  rows_ = compute_rows();
-  if (!(rows_.spacing > 0)) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
-  rows_used_ = true;
-  return rows_.spacing;
 }
 
 void SceneBuilder::lay_fluid() {
@@ -258,6 +252,8 @@ Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
   lay_fluid();
   if (fluid_.empty()) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
   lay_boundary(rows_.spacing);
+  for (auto& b : bodies_)
+    if (b.paddle) b.rest = paddle_columns(b.paddle_face, b.paddle_top, rows_.spacing);
 
   // The bed surface over its extent, vertex by vertex.
   if (bed_from_ <= bed_to_) {
@@ -517,8 +513,7 @@ void create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/, S
     const double ramp = t.number("ramp", 2.0 * period, Range::positive());
     const double top = t.number("top", wall_top);
     const std::string name = t.string("name", "piston" + std::to_string(index++));
-    builder.add_body(name, builder.paddle_columns(x, top),
-                     std::make_unique<PistonMotion>(stroke, period, ramp));
+    builder.add_paddle(name, x, top, std::make_unique<PistonMotion>(stroke, period, ramp));
     builder.require_bed(x - 0.5 * stroke - (builder.boundary_layers() + 2) * builder.particle_spacing(),
                         x + 0.5 * stroke);
   }
@@ -579,7 +574,13 @@ CaseSetup load_case(const CaseFile& file) {
   if (left_wall) builder.add_wall(x_min, wall_top, -1);
   if (right_wall) builder.add_wall(x_max, wall_top, +1);
 
-  // The fluid first: the bodies take its rows (add_fluid).
+  for (const CaseTable& t : root.tables("structure")) {
+    const auto polygon = t.pairs("polygon");
+    if (polygon.size() < 3) t.fail("polygon", "a closed polygon of at least 3 [x, z] points");
+    builder.add_structure(polygon);
+  }
+  create_prescribed_bodies(root, file, builder, wall_top);
+
   const auto fluids = root.tables("fluid");
   if (fluids.empty()) root.fail("fluid", "at least one [[fluid]] block");
   std::vector<std::array<double, 4>> boxes;
@@ -598,13 +599,6 @@ CaseSetup load_case(const CaseFile& file) {
     boxes.push_back({fx0, fx1, fz0, fz1});
     builder.add_fluid(fx0, fx1, fz0, fz1, block);
   }
-
-  for (const CaseTable& t : root.tables("structure")) {
-    const auto polygon = t.pairs("polygon");
-    if (polygon.size() < 3) t.fail("polygon", "a closed polygon of at least 3 [x, z] points");
-    builder.add_structure(polygon);
-  }
-  create_prescribed_bodies(root, file, builder, wall_top);
 
   for (const CaseTable& t : root.tables("damping")) {
     DampingZone zone;

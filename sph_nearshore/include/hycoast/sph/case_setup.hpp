@@ -34,7 +34,7 @@ struct GaugeSpec {
 // Builds the particles of a scene: fluid columns following the bed; boundary
 // layers following the bed, walls and structures on the fluid's lattice
 // (columns dp apart, rows dz apart: add_fluid); bodies; hydrostatic initial
-// density. Walls, structures and fluid are laid in finish().
+// density. Walls, structures, paddles and fluid are laid in finish().
 class SceneBuilder {
  public:
   // lattice_x0: x where the particle lattice starts (the left inner wall face).
@@ -44,13 +44,13 @@ class SceneBuilder {
   int boundary_layers() const { return layers_; }
   const BedProfile& bed() const { return bed_; }
 
-  // Rest positions of a vertical paddle of `boundary_layers()` columns behind
-  // (on the -x side of) the face at x_face, from just above the bed to z_top,
-  // on the fluid's rows (the fluid blocks must be added first).
-  std::vector<std::array<double, 2>> paddle_columns(double x_face, double z_top);
   // A body moving as `motion` (PrescribedMotion) made of these rest positions.
   void add_body(std::string name, const std::vector<std::array<double, 2>>& rest,
                 std::unique_ptr<PrescribedMotion> motion);
+  // A body made of a vertical paddle of `boundary_layers()` columns behind
+  // (on the -x side of) the face at x_face, from just above the bed to z_top,
+  // laid in finish() on the fluid's rows.
+  void add_paddle(std::string name, double x_face, double z_top, std::unique_ptr<PrescribedMotion> motion);
   // The bed must exist under [x0, x1] (walls, bodies and their travel).
   void require_bed(double x0, double x1);
   // A vertical wall whose fluid-side face is at x_face, with the bed under it;
@@ -82,10 +82,6 @@ class SceneBuilder {
     std::string block;   // the block holding it
   };
   const FluidRows& fluid_rows() const { return rows_; }
-  // dz of the blocks added so far, for a body laid on the fluid's rows
-  // (InputError where they hold no water); adding a block after it is a
-  // std::logic_error.
-  double fluid_row_spacing();
 
   // Lays the bed, removes fluid overlapping boundaries, sets hydrostatic
   // densities and hands the scene over; fluid above z_top is lost.
@@ -124,13 +120,15 @@ class SceneBuilder {
     std::string name;
     std::vector<std::array<double, 2>> rest;
     std::unique_ptr<PrescribedMotion> motion;
+    bool paddle = false;  // rest laid in finish() by paddle_columns
+    double paddle_face = 0, paddle_top = 0;
   };
+  std::vector<std::array<double, 2>> paddle_columns(double x_face, double z_top, double dz) const;
   std::vector<PendingBody> bodies_;
   std::vector<std::vector<std::array<double, 2>>> structures_;
   std::vector<FluidBlock> blocks_;
   std::vector<Fluid> fluid_;
   FluidRows rows_;
-  bool rows_used_ = false;  // a body took the rows: no more fluid blocks
   double deepest_water_ = 0;
 };
 
