@@ -58,7 +58,7 @@ std::string estimate(const CaseSetup& setup, int threads) {
     << " m, c0 " << s.sound_speed << " m/s\n";
   if (!setup.fluid_rows.empty()) o << setup.fluid_rows << "\n";
   for (const std::string& w : setup.warnings) o << "warning: " << w << "\n";
-  o    << "memory: about " << std::setprecision(3) << n * kBytesPerParticle / 1048576.0 << " MiB\n"
+  o << "memory: about " << std::setprecision(3) << n * kBytesPerParticle / 1048576.0 << " MiB\n"
     << "expected steps: about " << std::setprecision(6) << steps << " (dt about " << std::setprecision(3) << dt
     << " s for " << setup.duration << " s)\n"
     << "expected wall time on " << threads << " thread(s): about " << std::setprecision(3) << seconds
