@@ -6,6 +6,7 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -207,6 +208,18 @@ BoundaryData drifting_wave(const LinearWave& wave, double periods) {
                    });
 }
 
+// Largest |mean displacement| of any row over the last `span` seconds.
+double worst_mean_position(const MovingBoundary& mb, double span) {
+  double worst = 0.0;
+  for (std::size_t j = 0; j < mb.level_count(); ++j) {
+    double mean = 0.0;
+    const int samples = 1000;
+    for (int i = 0; i < samples; ++i) mean += mb.displacement(j, mb.end_time() - span * i / samples);
+    worst = std::max(worst, std::abs(mean / samples));
+  }
+  return worst;
+}
+
 TEST(MovingBoundary, DriftStaysBoundedOverFiftyPeriods) {
   const LinearWave wave;
   const double dp = wave.depth / 20.0;
@@ -230,19 +243,14 @@ TEST(MovingBoundary, DriftStaysBoundedOverFiftyPeriods) {
       EXPECT_LT(mb.max_excursion(), stroke + 0.5 * 0.01 * 0.5 * 50.0 * wave.period) << mb.describe();
     }
     // Mean position of every row over the last 10 periods stays within 2 dp of rest.
-    for (std::size_t j = 0; j < mb.level_count() && drift == DriftRemoval::running_mean; ++j) {
-      double mean = 0.0;
-      const int samples = 1000;
-      for (int i = 0; i < samples; ++i) mean += mb.displacement(j, mb.end_time() - 10.0 * wave.period * i / samples);
-      EXPECT_LT(std::abs(mean / samples), 2.0 * dp) << "row " << j;
-    }
+    if (drift == DriftRemoval::running_mean) EXPECT_LT(worst_mean_position(mb, 10.0 * wave.period), 2.0 * dp);
   }
 }
 
 // Sampled at its face (u(x_h + X, t) = u(x_h, t - X/c)), a row in periodic
 // waves gains the piston's second-order mean velocity <X du/dt> / c; the drift
-// control must act on that velocity too, or the row walks off (here about
-// U^2 / 2c = 1.6 mm/s, 6 dp over the 50 periods).
+// control must act on that velocity too, or the row walks off (12 dp over the
+// 50 periods when it acted on the velocity at x_h only).
 TEST(MovingBoundary, DriftStaysBoundedWhenSampledAtTheFace) {
   const LinearWave wave;
   const double dp = wave.depth / 20.0;
@@ -254,12 +262,7 @@ TEST(MovingBoundary, DriftStaysBoundedWhenSampledAtTheFace) {
   const MovingBoundary mb(data, options);
   EXPECT_GT(mb.face_celerity(), 0.0);
   EXPECT_LT(mb.max_excursion(), stroke + 2.0 * dp) << mb.describe();
-  for (std::size_t j = 0; j < mb.level_count(); ++j) {
-    double mean = 0.0;
-    const int samples = 1000;
-    for (int i = 0; i < samples; ++i) mean += mb.displacement(j, mb.end_time() - 10.0 * wave.period * i / samples);
-    EXPECT_LT(std::abs(mean / samples), 0.5 * dp) << "row " << j;
-  }
+  EXPECT_LT(worst_mean_position(mb, 10.0 * wave.period), 0.5 * dp);
 }
 
 TEST(MovingBoundary, SmoothedRowsNeverTearApart) {
