@@ -245,24 +245,17 @@ TEST(MovingBoundary, DriftStaysBoundedOverFiftyPeriods) {
     // Mean position of every row over the last 10 periods stays within 2 dp of rest.
     if (drift == DriftRemoval::running_mean) EXPECT_LT(worst_mean_position(mb, 10.0 * wave.period), 2.0 * dp);
   }
-}
 
-// Sampled at its face (u(x_h + X, t) = u(x_h, t - X/c)), a row in periodic
-// waves gains the piston's second-order mean velocity <X du/dt> / c; the drift
-// control must act on that velocity too, or the row walks off (12 dp over the
-// 50 periods when it acted on the velocity at x_h only).
-TEST(MovingBoundary, DriftStaysBoundedWhenSampledAtTheFace) {
-  const LinearWave wave;
-  const double dp = wave.depth / 20.0;
-  const BoundaryData data = drifting_wave(wave, 50.0);
-  const double stroke = 0.5 * wave.height / std::tanh(wave.k() * wave.depth);
-  auto options = options_for(dp, wave.depth);
-  options.sample_at_face = true;
+  // Sampled at its face (u(x_h + X, t) = u(x_h, t - X/c)), a row in periodic
+  // waves gains the piston's second-order mean velocity <X du/dt> / c; the
+  // drift control must act on that velocity too, or the row walks off (12 dp
+  // over the 50 periods when it acted on the velocity at x_h only).
   options.drift = DriftRemoval::running_mean;
-  const MovingBoundary mb(data, options);
-  EXPECT_GT(mb.face_celerity(), 0.0);
-  EXPECT_LT(mb.max_excursion(), stroke + 2.0 * dp) << mb.describe();
-  EXPECT_LT(worst_mean_position(mb, 10.0 * wave.period), 0.5 * dp);
+  options.sample_at_face = true;
+  const MovingBoundary face(data, options);
+  EXPECT_GT(face.face_celerity(), 0.0);
+  EXPECT_LT(face.max_excursion(), stroke + 2.0 * dp) << face.describe();
+  EXPECT_LT(worst_mean_position(face, 10.0 * wave.period), 0.5 * dp);
 }
 
 TEST(MovingBoundary, SmoothedRowsNeverTearApart) {
