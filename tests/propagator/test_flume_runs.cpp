@@ -102,7 +102,7 @@ TEST(IncidentOnly, BoundaryFileHoldsIncidentWavesAndOriginalBed) {
   options.quiet = true;
   options.command_line = "test_flume_runs";
   const hp::RunSummary summary = hp::run_case(settings, options);
-  EXPECT_EQ(summary.runs, 1);  // only the incident-only run: no gauges asked for
+  EXPECT_EQ(summary.runs(), 1);  // only the incident-only run: no gauges asked for
 
   const hycoast::boundary::BoundaryData data = hycoast::boundary::read_file(path);
   const auto& header = data.header;

@@ -93,9 +93,9 @@ boundary::Header boundary_header(const CaseSettings& settings, const RunOptions&
 std::string RunSummary::line() const {
   // "392 cells", or for several runs "392 (full flume) + 560 (incident-only mb) cells".
   std::string cell_counts;
-  for (std::size_t i = 0; i < cells.size(); ++i) {
-    cell_counts += (i ? " + " : "") + std::to_string(cells[i]);
-    if (cells.size() > 1) cell_counts += " (" + domains[i] + ")";
+  for (std::size_t i = 0; i < domains.size(); ++i) {
+    cell_counts += (i ? " + " : "") + std::to_string(domains[i].cells);
+    if (domains.size() > 1) cell_counts += " (" + domains[i].name + ")";
   }
   char text[640];
   const double rate = wall > 0.0 ? steps / wall : 0.0;
@@ -103,7 +103,7 @@ std::string RunSummary::line() const {
   std::snprintf(text, sizeof text,
                 "wave_propagator: %d run%s, %s cells x %d layers, %ld steps, %.6g s simulated, wall %.3f s "
                 "(%.0f steps/s, %.1f ns per cell-layer-step); effects: %s",
-                runs, runs == 1 ? "" : "s", cell_counts.c_str(), layers, steps, simulated, wall, rate, cost, effects.c_str());
+                runs(), runs() == 1 ? "" : "s", cell_counts.c_str(), layers, steps, simulated, wall, rate, cost, effects.c_str());
   return text;
 }
 
@@ -115,12 +115,10 @@ RunSummary run_case(const CaseSettings& settings, const RunOptions& options) {
   RunSummary summary;
   summary.simulated = duration;
   auto account = [&summary](const std::string& domain, const DomainRun& run) {
-    ++summary.runs;
-    summary.domains.push_back(domain);
+    summary.domains.push_back({domain, run.cells});
     summary.steps += run.steps;
     summary.cell_layer_steps += run.steps * static_cast<long>(run.cells) * run.layers;
     summary.wall += run.wall;
-    summary.cells.push_back(run.cells);
     summary.layers = run.layers;
     summary.effects = run.effects;
   };

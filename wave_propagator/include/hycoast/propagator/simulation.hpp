@@ -19,9 +19,12 @@ struct RunOptions {
 };
 
 struct RunSummary {
-  int runs = 0;
-  std::vector<int> cells;            // of each run, in the order they ran
-  std::vector<std::string> domains;  // "full flume" or "incident-only NAME", the same order
+  struct Domain {
+    std::string name;  // "full flume" or "incident-only NAME"
+    int cells = 0;
+  };
+  std::vector<Domain> domains;       // one per run, in the order they ran
+  int runs() const { return static_cast<int>(domains.size()); }
   int layers = 0;
   long steps = 0;                    // all runs
   long cell_layer_steps = 0;         // sum over runs of cells x layers x steps
