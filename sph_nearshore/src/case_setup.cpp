@@ -7,6 +7,7 @@
 #include <limits>
 #include <map>
 #include <sstream>
+#include <stdexcept>
 #include <unordered_map>
 
 #include "hycoast/boundary_file.hpp"
@@ -30,6 +31,7 @@ double BedProfile::at(double position) const {
 namespace {
 
 constexpr double kTiny = 1e-9;
+constexpr const char* kNoFluid = "the case defines no fluid particles ([[fluid]] blocks)";
 
 bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double z) {
   bool inside = false;
@@ -145,6 +147,7 @@ void SceneBuilder::add_structure(const std::vector<std::array<double, 2>>& polyg
 }
 
 void SceneBuilder::add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name) {
+  if (rows_taken_) throw std::logic_error("SceneBuilder: a fluid block after a body took the fluid rows");
   blocks_.push_back({x_min, x_max, z_min, z_max, std::move(name)});
 }
 
@@ -176,6 +179,13 @@ SceneBuilder::FluidRows SceneBuilder::compute_rows() const {
   rows.rows = std::max(1L, std::lround(whole_rows));
   rows.spacing = std::fabs(whole_rows - double(rows.rows)) < kTiny ? dp_ : rows.depth / double(rows.rows);
   return rows;
+}
+
+double SceneBuilder::fluid_row_spacing() {
+  const FluidRows rows = compute_rows();
+  if (!(rows.spacing > 0)) throw InputError(kNoFluid);
+  rows_taken_ = true;
+  return rows.spacing;
 }
 
 void SceneBuilder::lay_fluid() {
@@ -250,7 +260,7 @@ void SceneBuilder::lay_boundary(double dz) {
 
 Scene SceneBuilder::finish(const PhysicsOptions& physics, double z_top) {
   lay_fluid();
-  if (fluid_.empty()) throw InputError("the case defines no fluid particles ([[fluid]] blocks)");
+  if (fluid_.empty()) throw InputError(kNoFluid);
   lay_boundary(rows_.spacing);
   for (auto& b : bodies_)
     if (b.paddle) b.rest = paddle_columns(b.paddle_face, b.paddle_top, rows_.spacing);
@@ -517,11 +527,11 @@ void create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/, S
     builder.require_bed(x - 0.5 * stroke - (builder.boundary_layers() + 2) * builder.particle_spacing(),
                         x + 0.5 * stroke);
   }
-  // The coupling's moving boundary, driven by a boundary file (moving_boundary.hpp);
-  // checked against this domain before any particle moves.
+  // The coupling's moving boundary, driven by a boundary file (moving_boundary.hpp),
+  // on the fluid's rows; checked against this domain before any particle moves.
   if (const auto t = root.optional_table("moving_boundary")) {
     const double dp = builder.particle_spacing();
-    auto mb = MovingBoundary::from_case(*t, dp, builder.boundary_layers(),
+    auto mb = MovingBoundary::from_case(*t, dp, builder.fluid_row_spacing(), builder.boundary_layers(),
                                         [&](double x) { return builder.bed().at(x); });
     const CaseTable domain = root.table("domain");
     mb->check_against_domain(builder.bed().at(mb->station_x()), domain.required_number("x_min"),
@@ -579,7 +589,6 @@ CaseSetup load_case(const CaseFile& file) {
     if (polygon.size() < 3) t.fail("polygon", "a closed polygon of at least 3 [x, z] points");
     builder.add_structure(polygon);
   }
-  create_prescribed_bodies(root, file, builder, wall_top);
 
   const auto fluids = root.tables("fluid");
   if (fluids.empty()) root.fail("fluid", "at least one [[fluid]] block");
@@ -599,6 +608,8 @@ CaseSetup load_case(const CaseFile& file) {
     boxes.push_back({fx0, fx1, fz0, fz1});
     builder.add_fluid(fx0, fx1, fz0, fz1, block);
   }
+  // The bodies after the fluid: the moving boundary is built on its rows.
+  create_prescribed_bodies(root, file, builder, wall_top);
 
   for (const CaseTable& t : root.tables("damping")) {
     DampingZone zone;

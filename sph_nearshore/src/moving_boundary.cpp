@@ -81,13 +81,15 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
   }
   if (!(options_.particle_spacing > 0.0)) throw std::invalid_argument("MovingBoundary: dp must be > 0");
   if (options_.particle_layers < 1) throw std::invalid_argument("MovingBoundary: particle_layers < 1");
+  if (options_.row_spacing < 0.0) throw std::invalid_argument("MovingBoundary: row spacing < 0");
+  if (options_.row_spacing == 0.0) options_.row_spacing = options_.particle_spacing;
   const std::size_t layers = header.layer_count();
   const std::size_t records = data.time_count();
   const auto& station = header.stations[options_.station];
   station_name_ = station.name;
   station_x_ = station.x;
   station_depth_ = station.depth;
-  const double dp = options_.particle_spacing;
+  const double dp = options_.particle_spacing, dz = options_.row_spacing;
   if (records < 2 || layers < 1) {
     throw InputError(input_message(file, "time", "at least two records and one layer"));
   }
@@ -110,7 +112,10 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
   const double eta_max = *std::max_element(eta.begin() + first_used, eta.end());
   const double eta_min = *std::min_element(eta.begin() + first_used, eta.end());
 
-  // Rows of particles from the lowest one to above the highest crest plus the margin.
+  // Rows of particles dz apart, the fluid's rows, from the lowest one to above
+  // the highest crest plus the margin. (Accumulated, as they always were: where
+  // dz = dp the rows are bit for bit those of the scenes before the fluid rows
+  // were stretched; the sum is within 1e-14 m of the fluid's base + (j + 1/2) dz.)
   const double margin = options_.margin >= 0.0 ? options_.margin : std::max(eta_max - eta_min, 4.0 * dp);
   const double top = eta_max + margin;
   if (options_.lowest_particle_z >= eta_min) {
@@ -119,7 +124,7 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
                                        " m, from the SPH bed) below the lowest trough (z = " + format_number(eta_min) +
                                        " m)"));
   }
-  for (double z = options_.lowest_particle_z; z <= top + 1e-9 * dp; z += dp) level_z_.push_back(z);
+  for (double z = options_.lowest_particle_z; z <= top + 1e-9 * dz; z += dz) level_z_.push_back(z);
   const std::size_t levels = level_z_.size();
 
   // 1. Layer mapping: raw velocity of each row at each record.
@@ -290,7 +295,7 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
 }
 
 std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table, double particle_spacing,
-                                                          int boundary_layers,
+                                                          double row_spacing, int boundary_layers,
                                                           const std::function<double(double)>& bed_z_at) {
   std::filesystem::path file = table.required_string("file");
   if (file.is_relative()) file = std::filesystem::path(table.file_name()).parent_path() / file;
@@ -299,6 +304,7 @@ std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table
   MovingBoundaryOptions options;
   options.file_name = file.string();
   options.particle_spacing = particle_spacing;
+  options.row_spacing = row_spacing;
   if (table.has("station")) {
     const std::string name = table.required_string("station");
     const auto& stations = data.header.stations;
@@ -311,7 +317,7 @@ std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table
     options.station = static_cast<std::size_t>(it - stations.begin());
   }
   options.particle_layers = static_cast<int>(table.integer("layers", boundary_layers, 1, 20));
-  options.lowest_particle_z = bed_z_at(data.header.stations[options.station].x) + 0.5 * particle_spacing;
+  options.lowest_particle_z = bed_z_at(data.header.stations[options.station].x) + 0.5 * row_spacing;
   options.margin = table.optional_number("margin", Range::non_negative()).value_or(-1.0);
   options.mapping = table.choice("mapping", "sigma", {"sigma", "still_water"}) == "sigma" ? LayerMapping::sigma
                                                                                            : LayerMapping::still_water;
@@ -381,9 +387,9 @@ double MovingBoundary::displacement(std::size_t level, double t) const {
 }
 
 std::size_t MovingBoundary::level_of(double rest_z) const {
-  const double dp = options_.particle_spacing;
-  const long j = std::lround((rest_z - level_z_.front()) / dp);
-  if (j < 0 || static_cast<std::size_t>(j) >= level_z_.size() || std::abs(level_z_[j] - rest_z) > 1e-6 * dp) {
+  const double dz = options_.row_spacing;
+  const long j = std::lround((rest_z - level_z_.front()) / dz);
+  if (j < 0 || static_cast<std::size_t>(j) >= level_z_.size() || std::abs(level_z_[j] - rest_z) > 1e-6 * dz) {
     throw std::invalid_argument("moving boundary: a particle at z = " + format_number(rest_z) +
                                 " m is not on a row of the MB column");
   }
@@ -406,8 +412,9 @@ std::string MovingBoundary::describe() const {
   std::ostringstream out;
   out.precision(4);
   out << "moving boundary: " << options_.file_name << " station '" << station_name_ << "' (x " << station_x_
-      << " m, depth " << station_depth_ << " m), " << level_z_.size() << " rows x " << options_.particle_layers
-      << " columns, mapping " << (options_.mapping == LayerMapping::sigma ? "sigma" : "still_water")
+      << " m, depth " << station_depth_ << " m), " << level_z_.size() << " rows";
+  if (options_.row_spacing != dp) out << " " << options_.row_spacing << " m apart (the fluid's)";
+  out << " x " << options_.particle_layers << " columns, mapping " << (options_.mapping == LayerMapping::sigma ? "sigma" : "still_water")
       << ", smoothing " << options_.smoothing_width << " m, drift ";
   switch (options_.drift) {
     case DriftRemoval::none: out << "kept"; break;

@@ -237,10 +237,10 @@ TEST(FlatFlume, HybridReproducesTheFullFlumeReference) {
   }
 
   // MB drift over 50 periods of the real boundary file at dp = d/20.
-  const double fine_dp = kDepth / 20;
+  const double fine_dp = kDepth / 20;  // 20 whole rows: the fluid's row spacing is dp
   const auto case_file = hycoast::CaseFile::from_string(sph_case(fine_dp), work + "/drift.toml");
-  const auto mb = hycoast::sph::MovingBoundary::from_case(case_file->root().table("moving_boundary"), fine_dp, 4,
-                                                          [](double) { return -kDepth; });
+  const auto mb = hycoast::sph::MovingBoundary::from_case(case_file->root().table("moving_boundary"), fine_dp,
+                                                          fine_dp, 4, [](double) { return -kDepth; });
   ASSERT_GE(mb->end_time(), 50 * kPeriod);
   double worst_mean = 0;
   for (std::size_t j = 0; j < mb->level_count(); ++j) {

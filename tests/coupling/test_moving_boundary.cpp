@@ -1,7 +1,8 @@
 // The moving boundary on synthetic boundary data built in memory: exact
 // displacement for velocities the file's linear time interpolation represents
 // exactly, the linear-theory velocity profile, bounded drift over 50 periods,
-// rows that never tear apart, and the checks made before any particle moves.
+// rows that never tear apart, the checks made before any particle moves, and
+// rows on the scene's (stretched) fluid rows.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -20,6 +21,7 @@
 #include "hycoast/boundary_file.hpp"
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
+#include "hycoast/sph/case_setup.hpp"
 #include "hycoast/sph/moving_boundary.hpp"
 
 namespace {
@@ -243,7 +245,9 @@ TEST(MovingBoundary, DriftStaysBoundedOverFiftyPeriods) {
       EXPECT_LT(mb.max_excursion(), stroke + 0.5 * 0.01 * 0.5 * 50.0 * wave.period) << mb.describe();
     }
     // Mean position of every row over the last 10 periods stays within 2 dp of rest.
-    if (drift == DriftRemoval::running_mean) EXPECT_LT(worst_mean_position(mb, 10.0 * wave.period), 2.0 * dp);
+    if (drift == DriftRemoval::running_mean) {
+      EXPECT_LT(worst_mean_position(mb, 10.0 * wave.period), 2.0 * dp);
+    }
   }
 
   // Sampled at its face (u(x_h + X, t) = u(x_h, t - X/c)), a row in periodic
@@ -389,7 +393,7 @@ TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
           "'\nstation = 'far'\nmapping = 'still_water'\ndrift = 'none'\nlayers = 2\n",
       "case.toml");
   const auto flat_bed = [&](double) { return -wave.depth; };
-  const auto mb = MovingBoundary::from_case(case_file->root().table("moving_boundary"), 0.02, 4, flat_bed);
+  const auto mb = MovingBoundary::from_case(case_file->root().table("moving_boundary"), 0.02, 0.02, 4, flat_bed);
   case_file->finish();
   EXPECT_DOUBLE_EQ(mb->station_x(), 12.0);
   EXPECT_NEAR(mb->displacement(0, 4.0), 0.5 * 4.0, 1e-12);
@@ -400,7 +404,7 @@ TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
   auto bad = hycoast::CaseFile::from_string("[moving_boundary]\nfile = '" + path + "'\nstation = 'nowhere'\n",
                                             "bad.toml");
   try {
-    MovingBoundary::from_case(bad->root().table("moving_boundary"), 0.02, 4, flat_bed);
+    MovingBoundary::from_case(bad->root().table("moving_boundary"), 0.02, 0.02, 4, flat_bed);
     FAIL() << "unknown station accepted";
   } catch (const InputError& error) {
     EXPECT_NE(std::string(error.what()).find("moving_boundary.station"), std::string::npos) << error.what();
@@ -424,12 +428,15 @@ TEST(MovingBoundaryCli, BadInputExitsTwoBeforeAnyParticleMoves) {
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   hycoast::boundary::write_file(dir + "/b.nc", data);
-  // A valid case: station x = 10 m, depth 0.4 m, 5 s of a 6 s record.
+  // A valid case: station x = 10 m, depth 0.4 m, 5 s of a 6 s record. The
+  // fluid (read before the MB, which is built on its rows) starts at the MB
+  // face or, where the domain starts beyond it, at the domain's start: each
+  // case holds one fault, the MB's.
   auto case_text = [](double duration, double x_min, double bed_z) {
     std::ostringstream c;
     c << "[simulation]\ndp = 0.05\nduration = " << duration << "\n[domain]\nx_min = " << x_min
       << "\nx_max = 13.0\nleft_wall = false\nwall_top = 0.2\n[seabed]\nz = " << bed_z
-      << "\n[moving_boundary]\nfile = 'b.nc'\n[[fluid]]\nx_min = 10.0\nz_max = 0.0\n";
+      << "\n[moving_boundary]\nfile = 'b.nc'\n[[fluid]]\nx_min = " << std::max(10.0, x_min) << "\nz_max = 0.0\n";
     return c.str();
   };
   struct Case {
@@ -453,6 +460,90 @@ TEST(MovingBoundaryCli, BadInputExitsTwoBeforeAnyParticleMoves) {
     EXPECT_NE(message.find("b.nc"), std::string::npos) << c.name << ": " << message;
     EXPECT_NE(message.find(c.field), std::string::npos) << c.name << ": " << message;
     EXPECT_FALSE(std::filesystem::exists(out + "/gauges_elevation.nc")) << c.name;
+  }
+}
+
+}  // namespace
+
+namespace {
+
+// The MB's rows are the scene's rows: in a flume whose depth is no whole
+// number of dp the fluid rows are stretched to dz = D / round(D/dp)
+// (SceneBuilder::add_fluid), and the MB, from the bed row up to the highest
+// crest plus the margin, must lie on them (rows dp apart drifted off them by
+// up to half a spacing over the depth), and evaluate() must find each
+// particle's row on that spacing.
+TEST(MovingBoundaryScene, RowsLieOnTheFluidRowsWhereTheDepthIsNoWholeNumberOfDp) {
+  const LinearWave wave;  // depth 0.4 m
+  const double dp = 0.021, margin = 0.05;  // 0.4 / 0.021 = 19.05: 19 rows of 0.02105 m
+  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
+                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  data.header.provenance.title = "synthetic";
+  data.header.provenance.output_interval = 0.05;
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/rows";
+  std::filesystem::create_directories(dir);
+  hycoast::boundary::write_file(dir + "/b.nc", data);
+  std::ostringstream text;
+  text << "[simulation]\ndp = " << dp << "\nduration = 5.0\n[domain]\nx_min = 9.0\nx_max = 12.0\n"
+       << "left_wall = false\nwall_top = 0.2\n[seabed]\nz = " << -wave.depth << "\n[moving_boundary]\nfile = '"
+       << dir << "/b.nc'\nmargin = " << margin << "\n[[fluid]]\nx_min = 10.0\nz_max = 0.0\n";
+  const auto case_file = hycoast::CaseFile::from_string(text.str(), dir + "/rows.toml");
+  const hycoast::sph::CaseSetup setup = hycoast::sph::load_case(*case_file);
+  const hycoast::sph::Scene& scene = setup.scene;
+
+  const long fluid_rows = std::lround(wave.depth / dp);
+  const double dz = wave.depth / static_cast<double>(fluid_rows);
+  ASSERT_NEAR(scene.fluid_row_spacing, dz, 1e-15) << "the premise: stretched fluid rows";
+  ASSERT_GT(std::abs(dz - dp), 1e-5);
+
+  // The rows of the scene: the heights of the fluid and the fixed boundary
+  // (the right wall's rows continue the fluid's up to the wall top).
+  const auto& p = scene.particles;
+  std::vector<double> scene_rows(p.z.begin(), p.z.end());
+  const auto mb_body = std::find_if(scene.bodies.begin(), scene.bodies.end(),
+                                    [](const hycoast::sph::Body& b) { return b.name == "moving_boundary"; });
+  ASSERT_NE(mb_body, scene.bodies.end());
+  scene_rows.erase(scene_rows.begin() + mb_body->begin, scene_rows.begin() + mb_body->end);
+  std::sort(scene_rows.begin(), scene_rows.end());
+  const auto nearest_row = [&](double z) {
+    const auto above = std::lower_bound(scene_rows.begin(), scene_rows.end(), z);
+    double distance = 1e300;
+    if (above != scene_rows.end()) distance = *above - z;
+    if (above != scene_rows.begin()) distance = std::min(distance, z - *std::prev(above));
+    return distance;
+  };
+  double worst = 0.0;
+  long below_still_water = 0;
+  for (const double z : mb_body->rest_z) {
+    worst = std::max(worst, nearest_row(z));
+    if (z < 0.0) ++below_still_water;
+  }
+  RecordProperty("worst_row_offset_m", std::to_string(worst));
+  EXPECT_LT(worst, 1e-9) << "an MB particle off the scene's rows";
+
+  // Bed row to the highest crest plus the margin, every column alike.
+  const auto* mb = dynamic_cast<const MovingBoundary*>(mb_body->motion.get());
+  ASSERT_NE(mb, nullptr);
+  const std::size_t levels = mb->level_count();
+  const double crest = *std::max_element(data.eta.begin(), data.eta.end());
+  EXPECT_NEAR(mb->level_z(0), -wave.depth + 0.5 * dz, 1e-9);
+  EXPECT_LE(mb->level_z(levels - 1), crest + margin + 1e-9);
+  EXPECT_GT(mb->level_z(levels - 1) + dz, crest + margin);
+  const int columns = scene.physics.boundary_layers;
+  EXPECT_EQ(mb_body->rest_z.size(), levels * columns) << "boundary_layers columns";
+  EXPECT_EQ(below_still_water, columns * fluid_rows) << "the fluid's rows below still water, in every column";
+
+  // evaluate() finds every particle's row: horizontal motion of that row only.
+  const std::size_t count = mb_body->rest_x.size();
+  std::vector<double> x(count), z(count), vx(count), vz(count);
+  const double t = 2.3;
+  mb_body->motion->evaluate(t, count, mb_body->rest_x.data(), mb_body->rest_z.data(), x.data(), z.data(), vx.data(),
+                            vz.data());
+  for (std::size_t i = 0; i < count; ++i) {
+    const std::size_t row = i % levels;
+    ASSERT_EQ(z[i], mb_body->rest_z[i]);
+    ASSERT_EQ(x[i], mb_body->rest_x[i] + mb->displacement(row, t)) << "particle " << i;
+    ASSERT_EQ(vx[i], mb->velocity(row, t));
   }
 }
 

@@ -70,8 +70,8 @@ class SceneBuilder {
   // zero on average over a slope. Every particle weighs rho0 dp dz
   // (Scene::particle_mass), so the fluid mass is rho0 times the volume; the
   // walls, bed, structures and paddles are laid on the same rows, so a
-  // boundary particle's volume is its lattice cell too. (The coupling's
-  // moving boundary keeps its own rows dp apart, moving_boundary.cpp.)
+  // boundary particle's volume is its lattice cell too; so is the coupling's
+  // moving boundary, whose rows are these (fluid_row_spacing).
   void add_fluid(double x_min, double x_max, double z_min, double z_max, std::string name = "fluid");
 
   // The vertical lattice of the fluid, known after finish().
@@ -82,6 +82,11 @@ class SceneBuilder {
     std::string block;   // the block holding it
   };
   const FluidRows& fluid_rows() const { return rows_; }
+  // dz of the fluid blocks added so far, for a body whose motion is built on
+  // the fluid's rows (the coupling's moving boundary: its rows are its motion,
+  // so they cannot wait for finish() as a paddle's do). InputError where the
+  // blocks hold no water; a block added after it is a std::logic_error.
+  double fluid_row_spacing();
 
   // Lays the bed, removes fluid overlapping boundaries, sets hydrostatic
   // densities and hands the scene over; fluid above z_top is lost.
@@ -129,6 +134,7 @@ class SceneBuilder {
   std::vector<FluidBlock> blocks_;
   std::vector<Fluid> fluid_;
   FluidRows rows_;
+  bool rows_taken_ = false;  // a body took the rows (fluid_row_spacing): no more fluid blocks
   double deepest_water_ = 0;
 };
 
@@ -155,7 +161,8 @@ CaseSetup load_case(const std::string& path);
 CaseSetup load_case(const CaseFile& file);
 
 // The one place where bodies with prescribed motion are created from a case
-// file ([[piston]] here; the coupling adds [moving_boundary]).
+// file ([[piston]] here; the coupling adds [moving_boundary]), after the
+// [[fluid]] blocks: the moving boundary is built on their rows.
 void create_prescribed_bodies(const CaseTable& root, const CaseFile& file, SceneBuilder& builder,
                               double wall_top);
 

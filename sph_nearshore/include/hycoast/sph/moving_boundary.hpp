@@ -69,10 +69,15 @@ enum class DriftRemoval {
 struct MovingBoundaryOptions {
   std::string file_name;       // the boundary file, for messages
   std::size_t station = 0;     // station index in the file
-  double particle_spacing = 0.0;  // dp, m
+  double particle_spacing = 0.0;  // dp, m: the spacing of the columns
   int particle_layers = 3;        // columns of particles behind the MB face
+  // dz, m: the spacing of the rows, the SPH scene's fluid row spacing
+  // (SceneBuilder::fluid_row_spacing, D / round(D/dp)), so that the MB's rows
+  // are the fluid's and its particles fill their lattice cells dp x dz, as
+  // the particle mass rho0 dp dz assumes; 0: dp.
+  double row_spacing = 0.0;
   // Rest height of the lowest MB particle row (z, m); the SPH lattice sets it
-  // (the bed + dp/2). Must lie below the lowest trough.
+  // (the bed + dz/2, the fluid's lowest row). Must lie below the lowest trough.
   double lowest_particle_z = 0.0;
   // Height of the column above the highest crest in the file (m); negative:
   // the file's largest crest-to-trough range, at least 4 dp.
@@ -107,9 +112,10 @@ class MovingBoundary final : public PrescribedMotion {
   // `boundary_layers`), margin, mapping ("sigma" | "still_water"),
   // smoothing_width, drift ("running_mean" | "record_mean" | "none"),
   // drift_window, time_offset, ramp_duration, sampling ("rest" | "face").
-  // The rows follow the SPH lattice: z = bed_z_at(station x) + (j + 1/2) dp.
+  // The rows follow the SPH lattice: z = bed_z_at(station x) + (j + 1/2) dz,
+  // dz = row_spacing (the scene's fluid rows).
   static std::unique_ptr<MovingBoundary> from_case(const CaseTable& table, double particle_spacing,
-                                                   int boundary_layers,
+                                                   double row_spacing, int boundary_layers,
                                                    const std::function<double(double)>& bed_z_at);
 
   // Checks against the SPH domain before any particle moves; throws InputError
@@ -122,8 +128,8 @@ class MovingBoundary final : public PrescribedMotion {
 
   // Rest positions (x, z) of the MB particles: `particle_layers` columns at
   // x = station x - (i + 1/2) dp, so that the face of the column (where the
-  // fluid lattice begins, at larger x) is the station; rows from
-  // lowest_particle_z up to the highest crest plus the margin.
+  // fluid lattice begins, at larger x) is the station; rows row_spacing
+  // apart from lowest_particle_z up to the highest crest plus the margin.
   std::vector<std::array<double, 2>> rest_positions() const;
 
   // PrescribedMotion: horizontal motion only; z stays at rest.
@@ -150,7 +156,7 @@ class MovingBoundary final : public PrescribedMotion {
 
  private:
   void check_time(double t) const;  // std::out_of_range outside [0, end_time()]
-  std::size_t level_of(double rest_z) const;
+  std::size_t level_of(double rest_z) const;  // the row of a rest height, on the row spacing
 
   MovingBoundaryOptions options_;
   std::string station_name_;
