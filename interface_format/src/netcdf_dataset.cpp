@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <limits>
@@ -34,6 +35,202 @@ bool has_netcdf_signature(const std::string& path) {
     if (in.gcount() == 8 && std::memcmp(head, hdf5, 8) == 0) return true;
   }
   return false;
+}
+
+std::optional<ClassicShortfall> classic_shortfall(const std::string& path) {
+  // The layout of "The NetCDF Classic Format Specification" (netCDF-C,
+  // docs/file_format_specifications.md), with CDF-5 as PnetCDF's "CDF-5 file
+  // format specification" extends it (64-bit NON_NEG, five more types):
+  //   header   = magic numrecs dim_list gatt_list var_list
+  //   magic    = 'C' 'D' 'F' VERSION          (1: CDF-1, 2: CDF-2, 5: CDF-5)
+  //   *_list   = ABSENT | tag nelems [item ...] (ABSENT: tag 0 and nelems 0)
+  //   dim      = name dim_length               (length 0: the record dimension)
+  //   attr     = name nc_type nelems [values]  (values padded to 4 bytes)
+  //   var      = name nelems [dimid ...] vatt_list nc_type vsize begin
+  //   name     = nelems chars, padded to 4 bytes
+  // NON_NEG (numrecs, nelems, dim_length, dimid, vsize) is a 32-bit integer
+  // in CDF-1/2 and 64-bit in CDF-5; begin is 32-bit in CDF-1, 64-bit after.
+  // Data: each fixed variable from its begin; then numrecs records, each
+  // holding one slab of every record variable at its begin + r recsize, where
+  // recsize is the sum of the slabs, each padded to 4 bytes, except that the
+  // slab of a file's only record variable is not padded ("Note on padding").
+  // vsize is not used: it saturates for variables over 4 GiB; sizes are
+  // computed from the dimensions, as netCDF-C does. Trailing padding holds
+  // no data, so a file is whole when it reaches the end of every variable's
+  // last value.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return std::nullopt;
+  in.seekg(0, std::ios::end);
+  const std::uint64_t size = static_cast<std::uint64_t>(std::max<std::streamoff>(0, in.tellg()));
+  in.seekg(0);
+  char magic[4] = {0};
+  if (size < 4 || !in.read(magic, 4) || std::memcmp(magic, "CDF", 3) != 0) return std::nullopt;
+  const int version = magic[3];
+  if (version != 1 && version != 2 && version != 5) return std::nullopt;
+  const std::string kind = version == 1 ? "CDF-1" : version == 2 ? "CDF-2" : "CDF-5";
+
+  constexpr std::uint64_t kDimensionTag = 0x0A, kVariableTag = 0x0B, kAttributeTag = 0x0C;
+  struct Stop {  // ends the parse: the header is cut (or corrupt)
+    ClassicShortfall shortfall;
+  };
+  std::uint64_t position = 4;
+  std::string part = "numrecs";  // what is being read, for the message
+  auto cut = [&]() -> Stop {
+    return Stop{{"file size", "classic NetCDF header cut short: the file ends after " + std::to_string(size) +
+                                  " bytes, inside " + part + " (truncated file?)"}};
+  };
+  auto corrupt = [&](const std::string& what) -> Stop {
+    return Stop{{"header", "not a valid " + kind + " NetCDF header: " + what + " at byte " + std::to_string(position)}};
+  };
+  auto skip = [&](std::uint64_t bytes) {
+    if (bytes > size - position) throw cut();
+    position += bytes;
+    in.seekg(static_cast<std::streamoff>(position));
+  };
+  auto big_endian = [&](int bytes) {
+    if (static_cast<std::uint64_t>(bytes) > size - position) throw cut();
+    unsigned char raw[8] = {0};
+    in.read(reinterpret_cast<char*>(raw), bytes);
+    position += static_cast<std::uint64_t>(bytes);
+    std::uint64_t value = 0;
+    for (int i = 0; i < bytes; ++i) value = value << 8 | raw[i];
+    return value;
+  };
+  // NON_NEG: read unsigned in CDF-1/2 as netCDF-C does (a vsize of 2^32 - 1
+  // marks a variable over 4 GiB); a signed 64-bit integer in CDF-5.
+  const int non_neg_bytes = version == 5 ? 8 : 4;
+  auto non_neg = [&]() {
+    const std::uint64_t value = big_endian(non_neg_bytes);
+    if (value > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) {
+      throw corrupt("negative count " + std::to_string(static_cast<std::int64_t>(value)));
+    }
+    return value;
+  };
+  // The list's element count after its tag; `least_bytes` per element bounds
+  // it by what is left of the file (an absurd count is a cut or corrupt header).
+  auto list = [&](std::uint64_t tag, std::uint64_t least_bytes) -> std::uint64_t {
+    const std::uint64_t got = big_endian(4), count = non_neg();
+    if (got == 0 && count == 0) return 0;  // ABSENT
+    if (got != tag) throw corrupt("list tag " + std::to_string(got) + " where " + std::to_string(tag) + " belongs");
+    if (count > (size - position) / least_bytes) throw cut();
+    return count;
+  };
+  auto padded = [](std::uint64_t bytes) { return (bytes + 3) / 4 * 4; };
+  auto name = [&]() {
+    const std::uint64_t length = non_neg();
+    if (length > 4 * NC_MAX_NAME) throw corrupt("a name of " + std::to_string(length) + " bytes");
+    if (padded(length) > size - position) throw cut();
+    std::string text(length, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(length));
+    position += length;
+    skip(padded(length) - length);
+    return text;
+  };
+  // External size of a value of each type: NC_BYTE .. NC_DOUBLE, then CDF-5's NC_UBYTE .. NC_UINT64.
+  auto type_size = [&]() -> std::uint64_t {
+    static const std::uint64_t sizes[] = {0, 1, 1, 2, 4, 4, 8, 1, 2, 4, 8, 8};
+    const std::uint64_t type = big_endian(4);
+    if (type < 1 || type > (version == 5 ? 11u : 6u)) throw corrupt("unknown type " + std::to_string(type));
+    return sizes[type];
+  };
+  auto attributes = [&]() {
+    const std::uint64_t count = list(kAttributeTag, 2 * non_neg_bytes + 8);
+    for (std::uint64_t a = 0; a < count; ++a) {
+      name();
+      const std::uint64_t bytes = type_size(), values = non_neg();
+      if (values > (size - position) / bytes) throw cut();
+      skip(padded(values * bytes));
+    }
+  };
+
+  struct Variable {
+    std::string name;
+    bool record = false;
+    std::uint64_t slab = 0, begin = 0;  // bytes of data (of one record for a record variable), file offset
+  };
+  std::vector<Variable> variables;
+  std::uint64_t numrecs = 0;
+  try {
+    numrecs = big_endian(non_neg_bytes);
+    // STREAMING (all bits set): the record count is unknown, so only the fixed data are checked.
+    if (numrecs == (version == 5 ? ~std::uint64_t{0} : 0xFFFFFFFFu)) numrecs = 0;
+    if (numrecs > static_cast<std::uint64_t>(std::numeric_limits<std::int64_t>::max())) throw corrupt("negative numrecs");
+    part = "the dimension list";
+    std::vector<std::uint64_t> dimension_lengths(list(kDimensionTag, 2 * non_neg_bytes + 4));
+    for (auto& length : dimension_lengths) {
+      name();
+      length = non_neg();
+    }
+    part = "the global attributes";
+    attributes();
+    part = "the variable list";
+    const std::uint64_t count = list(kVariableTag, 4 * non_neg_bytes + 4 * 4);
+    for (std::uint64_t v = 0; v < count; ++v) {
+      Variable var;
+      var.name = name();
+      part = "the header entry of variable " + var.name;
+      const std::uint64_t rank = non_neg();
+      if (rank > NC_MAX_VAR_DIMS) throw corrupt("variable " + var.name + " of rank " + std::to_string(rank));
+      std::uint64_t values = 1;
+      for (std::uint64_t d = 0; d < rank; ++d) {
+        const std::uint64_t dimid = non_neg();
+        if (dimid >= dimension_lengths.size()) throw corrupt("variable " + var.name + " on dimension " + std::to_string(dimid));
+        if (dimension_lengths[dimid] == 0 && d == 0) {
+          var.record = true;  // the record dimension counts in records, not in the slab
+        } else if (__builtin_mul_overflow(values, dimension_lengths[dimid], &values)) {
+          throw corrupt("variable " + var.name + " larger than 2^64 values");
+        }
+      }
+      attributes();
+      if (__builtin_mul_overflow(values, type_size(), &var.slab)) throw corrupt("variable " + var.name + " larger than 2^64 bytes");
+      non_neg();  // vsize
+      var.begin = big_endian(version == 1 ? 4 : 8);
+      variables.push_back(var);
+      part = "the variable list";
+    }
+  } catch (const Stop& stop) {
+    return stop.shortfall;
+  }
+
+  // Sums and ends in 128 bits: counts and offsets are 64-bit, their products may not fit.
+  using Bytes = unsigned __int128;
+  const auto record_variables = std::count_if(variables.begin(), variables.end(), [](const Variable& v) { return v.record; });
+  Bytes record_size = 0;
+  for (const auto& v : variables) {
+    if (v.record) record_size += record_variables == 1 ? v.slab : padded(v.slab);
+  }
+  if (record_size >> 64) return ClassicShortfall{"header", "not a valid " + kind + " NetCDF header: records over 2^64 bytes"};
+  auto text = [](Bytes value) {
+    std::string digits;
+    do digits.insert(digits.begin(), char('0' + int(value % 10))); while (value /= 10);
+    return digits;
+  };
+  // The end of every variable's data, and where each first falls short of
+  // the file: the variable named is the one whose data the cut hits first.
+  Bytes needed = 0, first_short = ~Bytes{0};
+  const Variable* culprit = nullptr;
+  std::uint64_t culprit_record = 0;
+  for (const auto& v : variables) {
+    if (v.slab == 0 || (v.record && numrecs == 0)) continue;
+    const Bytes begin = v.begin, last_end = begin + (v.record ? (numrecs - 1) * record_size : 0) + v.slab;
+    needed = std::max(needed, last_end);
+    if (last_end <= size) continue;
+    // The first record whose slab is not whole (0: fixed data, or the first record).
+    const std::uint64_t record =
+        v.record && size >= begin + v.slab ? static_cast<std::uint64_t>((size - begin - v.slab) / record_size) + 1 : 0;
+    const Bytes start = begin + record * record_size;
+    if (start < first_short) {
+      first_short = start;
+      culprit = &v;
+      culprit_record = record;
+    }
+  }
+  if (!culprit) return std::nullopt;
+  std::string where = "data cut short";
+  if (culprit->record) where += " in record " + std::to_string(culprit_record) + " of " + std::to_string(numrecs);
+  return ClassicShortfall{"variable " + culprit->name, where + ": expected at least " + text(needed) +
+                                                          " bytes for the header's data, got " + std::to_string(size) +
+                                                          " (truncated file?)"};
 }
 
 std::size_t records_per_chunk(std::size_t largest_record_bytes, std::size_t chunk_bytes) {
@@ -184,6 +381,17 @@ std::string list(const std::vector<std::string>& names) {
 InputFile::InputFile(const std::string& path, const std::string& expectation) : path_(path) {
   int id = -1;
   const int status = nc_open(path.c_str(), NC_NOWRITE, &id);
+  int format = NC_FORMAT_NETCDF4;
+  if (status == NC_NOERR) nc_inq_format(id, &format);
+  // netCDF-C reads past the end of a classic file as zeros (and a header cut
+  // short as one without variables), so the length is checked here; a file
+  // netCDF-C refused is looked at too, for a message better than its guess.
+  if (status != NC_NOERR || format == NC_FORMAT_CLASSIC || format == NC_FORMAT_64BIT_OFFSET || format == NC_FORMAT_CDF5) {
+    if (const auto shortfall = classic_shortfall(path)) {
+      if (status == NC_NOERR) nc_close(id);
+      fail(shortfall->field, shortfall->expected);
+    }
+  }
   if (status != NC_NOERR) fail("", std::string("cannot open as NetCDF (") + nc_strerror(status) + "): " + expectation);
   id_ = id;
 }
@@ -318,7 +526,9 @@ int InputFile::variable(const std::string& name, const std::vector<std::string>&
       if (stored_type != NC_DOUBLE) fail(name, "expected a double variable");
       break;
     case Stored::kString:
-      if (stored_type != NC_STRING) fail(name, "expected type string");
+      if (stored_type != NC_STRING && stored_type != NC_CHAR) {
+        fail(name, "expected type string (or char with the string length as last dimension)");
+      }
       break;
   }
   std::vector<std::string> got;
@@ -327,7 +537,14 @@ int InputFile::variable(const std::string& name, const std::vector<std::string>&
     read_check(nc_inq_dimname(id_, dimid, dim_name), "variable " + name);
     got.push_back(dim_name);
   }
-  if (got != dims) fail(name, "expected dimensions " + list(dims) + ", got " + list(got));
+  // Classic files have no string type: their strings are char arrays with
+  // the string length as one more, last dimension (of any name).
+  const bool char_strings = stored == Stored::kString && stored_type == NC_CHAR;
+  std::vector<std::string> outer = got;
+  if (char_strings && !outer.empty()) outer.pop_back();
+  if (outer != dims || (char_strings && got.empty())) {
+    fail(name, "expected dimensions " + list(dims) + (char_strings ? " and the string length" : "") + ", got " + list(got));
+  }
   return varid;
 }
 

@@ -6,10 +6,11 @@ ocean_sigma_coordinate whose formula_terms give back z_interface, station
 names are the timeseries_id. Exit 0 when every check passes.
 
 With RESAVED, the boundary file is also written back with xarray's
-to_netcdf (as a user archiving an edited copy would); the C++ test then reads
-that copy with read_file.
+to_netcdf (as a user archiving an edited copy would); with CLASSIC also as a
+classic-format (CDF-1) copy, station names as a char array (the classic
+format has no string type); the C++ test then reads the copies with read_file.
 
-Usage: check_netcdf_python.py BOUNDARY_FILE GAUGE_FILE DT [RESAVED]
+Usage: check_netcdf_python.py BOUNDARY_FILE GAUGE_FILE DT [RESAVED [CLASSIC]]
 """
 import sys
 
@@ -81,6 +82,10 @@ def main():
     if len(sys.argv) > 4:
         ds.load()
         ds.to_netcdf(sys.argv[4])
+    if len(sys.argv) > 5:
+        classic = ds.copy()
+        classic["station_name"] = classic["station_name"].astype("S")
+        classic.to_netcdf(sys.argv[5], format="NETCDF3_CLASSIC")
     print(f"check_netcdf_python: ok ({ds.sizes['time']} records, {ds.sizes['station']} stations, "
           f"{ds.sizes['layer']} layers; max |z(formula_terms) - z_interface| = {error:.1e} m)")
 

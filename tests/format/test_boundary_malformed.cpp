@@ -7,6 +7,8 @@
 #include <sys/wait.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <functional>
 #include <iterator>
@@ -286,6 +288,201 @@ TEST_F(Malformed, NotANetcdfFile) {
 TEST_F(Malformed, MissingFile) {
   std::remove(path().c_str());
   expect_rejected({"cannot open the boundary file", "No such file"});
+}
+
+// ===========================================================================
+// Classic-format copies (CDF-1, CDF-2 64-bit offset, CDF-5). hycoast writes
+// NetCDF-4, but a user may convert a file to a classic format; `nccopy -k
+// classic` refuses the string variable station_name, so the copy is made here
+// the way xarray's to_netcdf(format="NETCDF3_CLASSIC") makes it: every
+// dimension, attribute and variable as it is, station_name as a char array
+// over (station, name_strlen). Variables keep their order, so the fixed data
+// end with bed_z and every record holds time, eta, u, w, z_interface.
+namespace {
+
+void copy_as_classic(const std::string& from, const std::string& to, int format) {
+  int in = -1, out = -1;
+  nc(nc_open(from.c_str(), NC_NOWRITE, &in));
+  nc(nc_create(to.c_str(), NC_CLOBBER | format, &out));
+  int ndims = 0, nvars = 0, natts = 0, unlimited = -1;
+  nc(nc_inq(in, &ndims, &nvars, &natts, &unlimited));
+  for (int d = 0; d < ndims; ++d) {
+    char name[NC_MAX_NAME + 1] = {0};
+    std::size_t length = 0;
+    nc(nc_inq_dim(in, d, name, &length));
+    int id = -1;
+    nc(nc_def_dim(out, name, d == unlimited ? NC_UNLIMITED : length, &id));
+    ASSERT_EQ(id, d);
+  }
+  auto copy_attributes = [&](int varid, int count) {
+    for (int a = 0; a < count; ++a) {
+      char name[NC_MAX_NAME + 1] = {0};
+      nc(nc_inq_attname(in, varid, a, name));
+      nc(nc_copy_att(in, varid, name, out, varid));
+    }
+  };
+  copy_attributes(NC_GLOBAL, natts);
+  std::vector<std::vector<std::string>> strings(nvars);
+  for (int v = 0; v < nvars; ++v) {
+    char name[NC_MAX_NAME + 1] = {0};
+    nc_type type = NC_NAT;
+    int rank = 0, var_natts = 0, dims[NC_MAX_VAR_DIMS];
+    nc(nc_inq_var(in, v, name, &type, &rank, dims, &var_natts));
+    if (type == NC_STRING) {  // one string per element of a 1-D variable
+      ASSERT_EQ(rank, 1);
+      std::size_t count = 0, width = 1;
+      nc(nc_inq_dimlen(in, dims[0], &count));
+      std::vector<char*> raw(count);
+      nc(nc_get_var_string(in, v, raw.data()));
+      for (char* s : raw) width = std::max(width, std::strlen(s));
+      strings[v].assign(raw.begin(), raw.end());
+      nc(nc_free_string(count, raw.data()));
+      nc(nc_def_dim(out, "name_strlen", width, &dims[1]));
+      type = NC_CHAR;
+      rank = 2;
+    }
+    int id = -1;
+    nc(nc_def_var(out, name, type, rank, dims, &id));
+    ASSERT_EQ(id, v);
+    copy_attributes(v, var_natts);
+  }
+  nc(nc_enddef(out));
+  for (int v = 0; v < nvars; ++v) {
+    int rank = 0, dims[NC_MAX_VAR_DIMS];
+    nc(nc_inq_varndims(out, v, &rank));
+    nc(nc_inq_vardimid(out, v, dims));
+    std::vector<std::size_t> start(rank, 0), count(rank);
+    std::size_t total = 1;
+    for (int d = 0; d < rank; ++d) {
+      // The copy's record dimension is still empty: take the source's length.
+      nc(nc_inq_dimlen(dims[d] == unlimited ? in : out, dims[d], &count[d]));
+      total *= count[d];
+    }
+    if (!strings[v].empty()) {
+      std::vector<char> text(total, '\0');
+      for (std::size_t s = 0; s < strings[v].size(); ++s) strings[v][s].copy(&text[s * count[1]], count[1]);
+      nc(nc_put_vara_text(out, v, start.data(), count.data(), text.data()));
+    } else {
+      std::vector<double> values(total);
+      nc(nc_get_vara_double(in, v, start.data(), count.data(), values.data()));
+      nc(nc_put_vara_double(out, v, start.data(), count.data(), values.data()));
+    }
+  }
+  nc(nc_close(out));
+  nc(nc_close(in));
+}
+
+struct ClassicKind {
+  int flags;
+  int format;  // what nc_inq_format answers
+  const char* name;
+};
+const ClassicKind kClassicKinds[] = {{0, NC_FORMAT_CLASSIC, "CDF-1 (classic)"},
+                                     {NC_64BIT_OFFSET, NC_FORMAT_64BIT_OFFSET, "CDF-2 (64-bit offset)"},
+                                     {NC_64BIT_DATA, NC_FORMAT_CDF5, "CDF-5"}};
+
+void expect_same_data(const BoundaryData& got, const BoundaryData& expected) {
+  const Header &g = got.header, &e = expected.header;
+  ASSERT_EQ(g.station_count(), e.station_count());
+  for (std::size_t s = 0; s < e.station_count(); ++s) {
+    EXPECT_EQ(g.stations[s].name, e.stations[s].name);
+    EXPECT_EQ(g.stations[s].x, e.stations[s].x);
+    EXPECT_EQ(g.stations[s].y, e.stations[s].y);
+    EXPECT_EQ(g.stations[s].depth, e.stations[s].depth);
+  }
+  EXPECT_EQ(g.sigma_interfaces, e.sigma_interfaces);
+  EXPECT_EQ(g.bed_x, e.bed_x);
+  EXPECT_EQ(g.bed_z, e.bed_z);
+  EXPECT_EQ(g.has_v, e.has_v);
+  EXPECT_EQ(g.provenance.case_text, e.provenance.case_text);
+  EXPECT_EQ(g.provenance.case_sha256, e.provenance.case_sha256);
+  EXPECT_EQ(g.provenance.title, e.provenance.title);
+  EXPECT_EQ(g.provenance.gravity, e.provenance.gravity);
+  EXPECT_EQ(g.provenance.hybridization_x, e.provenance.hybridization_x);
+  EXPECT_EQ(got.time, expected.time);
+  EXPECT_EQ(got.eta, expected.eta);
+  EXPECT_EQ(got.u, expected.u);
+  EXPECT_EQ(got.w, expected.w);
+  EXPECT_EQ(got.z_interface, expected.z_interface);
+}
+
+}  // namespace
+
+TEST_F(Malformed, ClassicCopiesReadAsTheNetcdf4File) {
+  const BoundaryData original = read_file(path());
+  const std::string netcdf4 = path() + ".netcdf4";
+  std::filesystem::copy_file(path(), netcdf4);
+  for (const auto& kind : kClassicKinds) {
+    SCOPED_TRACE(kind.name);
+    copy_as_classic(netcdf4, path(), kind.flags);
+    int id = -1, format = -1;
+    nc(nc_open(path().c_str(), NC_NOWRITE, &id));
+    nc(nc_inq_format(id, &format));
+    nc(nc_close(id));
+    ASSERT_EQ(format, kind.format);
+    expect_same_data(read_file(path()), original);
+    const int status = std::system(("'" + kTool + "' '" + path() + "' > /dev/null").c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), kExitSuccess);
+  }
+  std::remove(netcdf4.c_str());
+}
+
+// A classic file cut short opens in netCDF-C 4.9.0 and reads its lost bytes
+// as zeros; the reader must say that the file is cut, and where. The record
+// section ends the file: `records` records of time, eta, u, w and
+// z_interface (the record size below); the fixed data end with bed_z.
+TEST_F(Malformed, TruncatedClassicFileCutInRecordData) {
+  const std::string netcdf4 = path() + ".netcdf4";
+  std::filesystem::copy_file(path(), netcdf4);
+  const std::size_t S = wave_.stations, K = wave_.layers;
+  const std::uintmax_t w_and_z = 2 * 8 * S * (K + 1);  // the last record's w and z_interface
+  for (const auto& kind : kClassicKinds) {
+    SCOPED_TRACE(kind.name);
+    copy_as_classic(netcdf4, path(), kind.flags);
+    const std::uintmax_t size = std::filesystem::file_size(path());
+    // Into the last record's u: its last 3 values (and w, z_interface) lost.
+    const std::uintmax_t cut = size - w_and_z - 3 * 8;
+    std::filesystem::resize_file(path(), cut);
+    expect_rejected({"variable u", "data cut short in record 19 of 20",
+                     "expected at least " + std::to_string(size) + " bytes for the header's data, got " +
+                         std::to_string(cut)});
+  }
+  std::remove(netcdf4.c_str());
+}
+
+TEST_F(Malformed, TruncatedClassicFileCutInFixedData) {
+  const std::string netcdf4 = path() + ".netcdf4";
+  std::filesystem::copy_file(path(), netcdf4);
+  const std::size_t S = wave_.stations, K = wave_.layers;
+  const std::uintmax_t record_size = 8 * (1 + S + S * K + 2 * S * (K + 1));  // time, eta, u, w, z_interface
+  for (const auto& kind : kClassicKinds) {
+    SCOPED_TRACE(kind.name);
+    copy_as_classic(netcdf4, path(), kind.flags);
+    const std::uintmax_t size = std::filesystem::file_size(path());
+    // Into bed_z (3 doubles, the last fixed variable): its last value and every record lost.
+    const std::uintmax_t cut = size - wave_.records * record_size - 8;
+    std::filesystem::resize_file(path(), cut);
+    expect_rejected({"variable bed_z", "data cut short",
+                     "expected at least " + std::to_string(size) + " bytes for the header's data, got " +
+                         std::to_string(cut)});
+  }
+  std::remove(netcdf4.c_str());
+}
+
+TEST_F(Malformed, TruncatedClassicFileCutInHeader) {
+  const std::string netcdf4 = path() + ".netcdf4";
+  std::filesystem::copy_file(path(), netcdf4);
+  for (const auto& kind : kClassicKinds) {
+    // 8: the magic number and numrecs only; 40: inside the dimensions; 400: inside the global attributes.
+    for (std::uintmax_t cut : {8, 40, 400}) {
+      SCOPED_TRACE(std::string(kind.name) + ", cut to " + std::to_string(cut) + " bytes");
+      copy_as_classic(netcdf4, path(), kind.flags);
+      std::filesystem::resize_file(path(), cut);
+      expect_rejected({"file size", "header cut short", "the file ends after " + std::to_string(cut) + " bytes"});
+    }
+  }
+  std::remove(netcdf4.c_str());
 }
 
 TEST(BoundaryInfoTool, CommandLine) {

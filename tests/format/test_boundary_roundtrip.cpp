@@ -1,6 +1,7 @@
 // Round trip of the boundary file, its CF/ACDD metadata, and the helpers the
 // SPH stage uses (time interpolation, sigma mapping, exact time integral).
 #include <gtest/gtest.h>
+#include <netcdf.h>
 
 #include <cstring>
 #include <fstream>
@@ -139,7 +140,8 @@ TEST(BoundaryFile, NcdumpShowsTheCfAndAcddAttributes) {
 TEST(BoundaryFile, PythonXarrayDecodesSigmaAndTime) {
   test::WaveFixture wave;
   wave.has_v = true;
-  test::TempPath boundary_file("xarray_boundary"), gauge_file("xarray_gauges"), resaved("xarray_resaved");
+  test::TempPath boundary_file("xarray_boundary"), gauge_file("xarray_gauges"), resaved("xarray_resaved"),
+      classic("xarray_classic");
   const BoundaryData data = wave.make();
   write_file(boundary_file.path, data);
   TimeseriesWriter gauges(gauge_file.path, {{"WG1", 10.0, 0.0}, {"WG2", 10.5, 0.0}},
@@ -150,23 +152,36 @@ TEST(BoundaryFile, PythonXarrayDecodesSigmaAndTime) {
   int status = -1;
   const std::string out =
       capture(std::string(HYCOAST_PYTHON) + " '" + HYCOAST_SOURCE_DIR + "/tests/format/check_netcdf_python.py' '" +
-                  boundary_file.path + "' '" + gauge_file.path + "' 0.05 '" + resaved.path + "' 2>&1",
+                  boundary_file.path + "' '" + gauge_file.path + "' 0.05 '" + resaved.path + "' '" + classic.path + "' 2>&1",
               &status);
   EXPECT_EQ(status, 0) << out;
   EXPECT_NE(out.find("check_netcdf_python: ok"), std::string::npos) << out;
 
   // A copy written back by xarray (its own spelling of the time units, no
   // units on the bounds, non-ASCII text as string attributes) stays readable,
-  // with the same numbers; time went through datetime64[ns] and back.
-  const BoundaryData copy = read_file(resaved.path);
-  ASSERT_EQ(copy.time_count(), data.time_count());
-  for (std::size_t t = 0; t < data.time_count(); ++t) EXPECT_NEAR(copy.time[t], data.time[t], 1e-9);
-  EXPECT_TRUE(bit_identical(copy.eta, data.eta));
-  EXPECT_TRUE(bit_identical(copy.u, data.u));
-  EXPECT_TRUE(bit_identical(copy.v, data.v));
-  EXPECT_TRUE(bit_identical(copy.w, data.w));
-  EXPECT_TRUE(bit_identical(copy.z_interface, data.z_interface));
-  EXPECT_EQ(copy.header.provenance.case_text, data.header.provenance.case_text);
+  // with the same numbers; time went through datetime64[ns] and back. So
+  // does its classic-format copy (station names as a char array).
+  for (const std::string& path : {resaved.path, classic.path}) {
+    SCOPED_TRACE(path);
+    const BoundaryData copy = read_file(path);
+    ASSERT_EQ(copy.time_count(), data.time_count());
+    for (std::size_t t = 0; t < data.time_count(); ++t) EXPECT_NEAR(copy.time[t], data.time[t], 1e-9);
+    EXPECT_TRUE(bit_identical(copy.eta, data.eta));
+    EXPECT_TRUE(bit_identical(copy.u, data.u));
+    EXPECT_TRUE(bit_identical(copy.v, data.v));
+    EXPECT_TRUE(bit_identical(copy.w, data.w));
+    EXPECT_TRUE(bit_identical(copy.z_interface, data.z_interface));
+    EXPECT_EQ(copy.header.provenance.case_text, data.header.provenance.case_text);
+    ASSERT_EQ(copy.header.station_count(), data.header.station_count());
+    for (std::size_t s = 0; s < data.header.station_count(); ++s) {
+      EXPECT_EQ(copy.header.stations[s].name, data.header.stations[s].name);
+    }
+  }
+  int id = -1, format = -1;
+  ASSERT_EQ(nc_open(classic.path.c_str(), NC_NOWRITE, &id), NC_NOERR);
+  nc_inq_format(id, &format);
+  nc_close(id);
+  EXPECT_EQ(format, NC_FORMAT_CLASSIC);
 }
 
 // ---------------------------------------------------------------------------

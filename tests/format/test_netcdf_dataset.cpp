@@ -359,8 +359,12 @@ TEST_F(NetcdfDataset, ReaderErrorsNameFileFieldAndExpectation) {
                        "count: expected a floating-point variable"));
   EXPECT_TRUE(contains(input_error([&] { in.variable("u", {"time", "station"}, Stored::kString); }),
                        "u: expected type string"));
+  // A char array is text with the string length as its last dimension.
+  EXPECT_NO_THROW(in.variable("label", {"station"}, Stored::kString));
   EXPECT_TRUE(contains(input_error([&] { in.variable("label", {"station", "name_strlen"}, Stored::kString); }),
-                       "label: expected type string"));
+                       "label: expected dimensions (station, name_strlen) and the string length, got (station, name_strlen)"));
+  EXPECT_TRUE(contains(input_error([&] { in.variable("count", {"time"}, Stored::kString); }),
+                       "count: expected type string (or char with the string length as last dimension)"));
   EXPECT_TRUE(contains(input_error([&] { in.values(in.variable("label")); }), "label: expected a numeric variable, got text"));
   EXPECT_TRUE(contains(input_error([&] { in.strings(u); }), "u: expected strings"));
 
@@ -407,9 +411,8 @@ TEST_F(NetcdfDataset, TextFileIsBadInputAndHasNoSignature) {
 // A file cut short (a copy interrupted, a disk full): NetCDF by its signature
 // (so a caller can say "damaged", not "foreign"), and bad input either at
 // opening or at the first read of the lost data; never a crash or garbage.
-// The NetCDF-4 (HDF5) formats only, the ones hycoast writes: netCDF-C 4.9.0
-// reads a truncated classic (CDF-1/2/5) file without an error, its lost
-// tail as zeros, so no reader can tell.
+// The NetCDF-4 (HDF5) formats, the ones hycoast writes, here; the classic
+// formats (which netCDF-C 4.9.0 opens and reads as zeros past the cut) below.
 TEST_F(NetcdfDataset, TruncatedNetcdf4FileIsBadInput) {
   for (int format : {NC_NETCDF4, NC_NETCDF4 | NC_CLASSIC_MODEL}) {
     const std::size_t n = 20000;  // 160 kB of data behind the header
@@ -441,6 +444,170 @@ TEST_F(NetcdfDataset, TruncatedNetcdf4FileIsBadInput) {
       EXPECT_TRUE(starts_with(message, cut + ": ")) << message;
       EXPECT_TRUE(contains(message, "cannot open as NetCDF (") || contains(message, "truncated or corrupt file")) << message;
     }
+  }
+}
+
+// A classic file (CDF-1, CDF-2, CDF-5) cut short: netCDF-C 4.9.0 opens it and
+// returns zeros for the lost data without an error (or, cut inside the
+// header, opens it with the variables missing), so InputFile compares the
+// file's length with what its header lays out: the message names the
+// variable whose data the cut hits (and the record), or the header.
+// Layout of the file below (the NetCDF Classic Format Specification): fixed
+// data depth (3 doubles), level (3 floats); then 10 records of eta (3
+// doubles) and flag (one short, padded to 4 bytes): 28 bytes a record.
+TEST_F(NetcdfDataset, TruncatedClassicFileIsBadInputNamingTheCut) {
+  const std::size_t records = 10, stations = 3, record_size = 3 * 8 + 4;
+  for (int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    const std::string whole = raw_file(
+        "classic.nc", format,
+        [&](int id) {
+          int time_dim = -1, station_dim = -1, var = -1;
+          nc(nc_def_dim(id, "time", NC_UNLIMITED, &time_dim));
+          nc(nc_def_dim(id, "station", stations, &station_dim));
+          nc(nc_def_var(id, "depth", NC_DOUBLE, 1, &station_dim, &var));
+          nc(nc_put_att_text(id, var, "units", 1, "m"));
+          nc(nc_def_var(id, "level", NC_FLOAT, 1, &station_dim, &var));
+          const int dims[2] = {time_dim, station_dim};
+          nc(nc_def_var(id, "eta", NC_DOUBLE, 2, dims, &var));
+          nc(nc_def_var(id, "flag", NC_SHORT, 1, &time_dim, &var));
+          // Attributes of every padding: 5 chars, 3 shorts, 1 byte, doubles (and 64-bit integers in CDF-5).
+          nc(nc_put_att_text(id, NC_GLOBAL, "title", 5, "cut?!"));
+          const short shorts[3] = {1, 2, 3};
+          nc(nc_put_att_short(id, var, "valid_range", NC_SHORT, 3, shorts));
+          const signed char byte = 7;
+          nc(nc_put_att_schar(id, NC_GLOBAL, "one_byte", NC_BYTE, 1, &byte));
+          const double pair[2] = {0.5, 1.5};
+          nc(nc_put_att_double(id, NC_GLOBAL, "pair", NC_DOUBLE, 2, pair));
+          if (format == NC_64BIT_DATA) {
+            const long long big = 1LL << 40;
+            nc(nc_put_att_longlong(id, NC_GLOBAL, "big", NC_INT64, 1, &big));
+          }
+        },
+        [&](int id) {
+          const double depth[3] = {0.5, 0.6, 0.7};
+          const float level[3] = {0.1f, 0.2f, 0.3f};
+          nc(nc_put_var_double(id, 0, depth));
+          nc(nc_put_var_float(id, 1, level));
+          for (std::size_t t = 0; t < records; ++t) {
+            const double eta[3] = {double(t) + 1, double(t) + 2, double(t) + 3};
+            const std::size_t start[2] = {t, 0}, count[2] = {1, stations};
+            const short flag = short(t + 1);
+            nc(nc_put_vara_double(id, 2, start, count, eta));
+            nc(nc_put_vara_short(id, 3, start, count, &flag));
+          }
+        });
+    const std::uintmax_t size = std::filesystem::file_size(whole);
+    const std::uintmax_t records_begin = size - records * record_size;
+    auto read_all = [](const std::string& file) {
+      InputFile in(file, "expected a classic test file");
+      std::vector<double> all;
+      for (const char* name : {"depth", "level", "eta", "flag"}) {
+        const auto values = in.values(in.variable(name));
+        all.insert(all.end(), values.begin(), values.end());
+      }
+      return all;
+    };
+    const std::vector<double> expected = read_all(whole);
+    ASSERT_EQ(expected.size(), 3 + 3 + records * stations + records);
+    EXPECT_EQ(expected[5], 0.3f);
+    EXPECT_EQ(expected.back(), 10.0);
+
+    const std::string cut = path("cut.nc");
+    auto cut_to = [&](std::uintmax_t cut_size) {
+      std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
+      std::filesystem::resize_file(cut, cut_size);
+    };
+    auto expect_cut = [&](std::uintmax_t cut_size, const std::string& field) {
+      SCOPED_TRACE("format flags " + std::to_string(format) + ", cut to " + std::to_string(cut_size) + " of " +
+                   std::to_string(size) + " bytes");
+      cut_to(cut_size);
+      const std::string message = input_error([&] { read_all(cut); });
+      EXPECT_TRUE(starts_with(message, cut + ": " + field + ": ")) << message;
+      return message;
+    };
+    // The last flag's two padding bytes are no data: the file without them is whole.
+    cut_to(size - 2);
+    EXPECT_EQ(read_all(cut), expected) << "format flags " << format;
+    // The last flag itself.
+    std::string message = expect_cut(size - 3, "variable flag");
+    EXPECT_TRUE(ends_with(message, "data cut short in record 9 of 10: expected at least " + std::to_string(size - 2) +
+                                       " bytes for the header's data, got " + std::to_string(size - 3) +
+                                       " (truncated file?)"))
+        << message;
+    // Record 8's eta.
+    message = expect_cut(size - record_size - 10, "variable eta");
+    EXPECT_TRUE(contains(message, "data cut short in record 8 of 10: expected at least " + std::to_string(size - 2)))
+        << message;
+    // The fixed data: level's last value, and every record.
+    message = expect_cut(records_begin - 2, "variable level");
+    EXPECT_TRUE(contains(message, ": data cut short: expected at least " + std::to_string(size - 2) +
+                                      " bytes for the header's data, got " + std::to_string(records_begin - 2)))
+        << message;
+    // Inside the header (the variable list; the global attributes; numrecs).
+    for (std::uintmax_t cut_size : {records_begin - 36 - 8, std::uintmax_t{60}, std::uintmax_t{6}}) {
+      message = expect_cut(cut_size, "file size");
+      EXPECT_TRUE(contains(message, "classic NetCDF header cut short: the file ends after " + std::to_string(cut_size) +
+                                        " bytes"))
+          << message;
+    }
+  }
+}
+
+// The one exception to 4-byte record padding: a file whose only record
+// variable is of a 1- or 2-byte type packs its records (spec, "Note on
+// padding"); a reader that padded them would ask for bytes that never were.
+TEST_F(NetcdfDataset, ClassicFileWithOneShortRecordVariableHasUnpaddedRecords) {
+  const std::size_t records = 5;
+  for (int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    SCOPED_TRACE("format flags " + std::to_string(format));
+    const std::string whole = raw_file(
+        "packed.nc", format,
+        [&](int id) {
+          int dims[2] = {-1, -1}, var = -1;
+          nc(nc_def_dim(id, "time", NC_UNLIMITED, &dims[0]));
+          nc(nc_def_dim(id, "gauge", 3, &dims[1]));
+          nc(nc_def_var(id, "level", NC_SHORT, 2, dims, &var));
+          nc(nc_def_var(id, "empty", NC_DOUBLE, 1, &dims[1], &var));  // a fixed variable never written: fill values
+        },
+        [&](int id) {
+          for (std::size_t t = 0; t < records; ++t) {
+            const short level[3] = {short(t), short(10 + t), short(20 + t)};
+            const std::size_t start[2] = {t, 0}, count[2] = {1, 3};
+            nc(nc_put_vara_short(id, 0, start, count, level));
+          }
+        });
+    const std::uintmax_t size = std::filesystem::file_size(whole);
+    {
+      InputFile in(whole, "expected a packed test file");
+      const auto level = in.values(in.variable("level"));
+      ASSERT_EQ(level.size(), 3 * records);
+      EXPECT_EQ(level.back(), 24.0);
+    }
+    const std::string cut = path("cut.nc");
+    std::filesystem::copy_file(whole, cut, std::filesystem::copy_options::overwrite_existing);
+    std::filesystem::resize_file(cut, size - 1);
+    const std::string message = input_error([&] { InputFile in(cut, "expected a packed test file"); });
+    EXPECT_EQ(message, cut + ": variable level: data cut short in record 4 of 5: expected at least " +
+                           std::to_string(size) + " bytes for the header's data, got " + std::to_string(size - 1) +
+                           " (truncated file?)");
+  }
+}
+
+// Classic files with nothing (or little) past the header: no variables; a
+// record variable with no records yet and a scalar.
+TEST_F(NetcdfDataset, ClassicFilesWithoutDataAreWhole) {
+  for (int format : {0, NC_64BIT_OFFSET, NC_64BIT_DATA}) {
+    SCOPED_TRACE("format flags " + std::to_string(format));
+    const std::string empty = raw_file("empty.nc", format, [](int) {});
+    EXPECT_NO_THROW(InputFile(empty, "expected an empty file"));
+    const std::string no_records = raw_file("no_records.nc", format, [](int id) {
+      int time_dim = -1, var = -1;
+      nc(nc_def_dim(id, "time", NC_UNLIMITED, &time_dim));
+      nc(nc_def_var(id, "eta", NC_DOUBLE, 1, &time_dim, &var));
+      nc(nc_def_var(id, "scalar", NC_INT, 0, nullptr, &var));
+    });
+    InputFile in(no_records, "expected a file without records");
+    EXPECT_TRUE(in.values(in.variable("eta")).empty());
   }
 }
 

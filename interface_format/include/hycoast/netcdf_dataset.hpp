@@ -32,6 +32,18 @@ void check(int status, const std::string& path, const std::string& what);
 // record, a wrong file) from "NetCDF, but damaged" before netCDF-C's generic message.
 bool has_netcdf_signature(const std::string& path);
 
+// What a classic-format file (CDF-1, CDF-2 64-bit offset, CDF-5) at `path`
+// lacks when it is shorter than its header lays out: the header itself cut
+// ("file size"), or the data of a variable ("variable NAME", with the record
+// and the bytes expected and found). Nothing for a whole file, or a file of
+// another format. netCDF-C 4.9.0 opens such a file without an error and reads
+// the lost bytes as zeros; InputFile refuses it with this message.
+struct ClassicShortfall {
+  std::string field;     // "file size", "header" or "variable NAME"
+  std::string expected;  // e.g. "data cut short in record 19 of 20: expected at least N bytes ..."
+};
+std::optional<ClassicShortfall> classic_shortfall(const std::string& path);
+
 // Records per chunk along time so that the largest per-record slab
 // (`largest_record_bytes`) makes a chunk of about `chunk_bytes`. HDF5 stores
 // whole chunks, so a file is at least one chunk per variable: 4 MiB suits the
@@ -93,7 +105,7 @@ class OutputFile {
 enum class Stored {
   kFloatingPoint,  // double or float, read as double (files of other tools)
   kDouble,         // exactly double (a state resumed bit for bit)
-  kString,         // NC_STRING
+  kString,         // NC_STRING, or (classic files) char with the string length as one more, last dimension
 };
 
 // A file being read. Every problem (missing, mistyped, unreadable, NaN or
@@ -103,7 +115,9 @@ enum class Stored {
 class InputFile {
  public:
   // Opens `path` read-only; a failure is "PATH: cannot open as NetCDF
-  // (<netCDF message>): EXPECTATION" (e.g. "expected a sph_nearshore checkpoint").
+  // (<netCDF message>): EXPECTATION" (e.g. "expected a sph_nearshore checkpoint"),
+  // or, for a classic-format file shorter than its header lays out, the
+  // classic_shortfall() message.
   InputFile(const std::string& path, const std::string& expectation);
   InputFile(const InputFile&) = delete;
   InputFile& operator=(const InputFile&) = delete;
