@@ -109,9 +109,12 @@ std::optional<ClassicShortfall> classic_shortfall(const std::string& path) {
   // The list's element count after its tag; `least_bytes` per element bounds
   // it by what is left of the file (an absurd count is a cut or corrupt header).
   auto list = [&](std::uint64_t tag, std::uint64_t least_bytes) -> std::uint64_t {
-    const std::uint64_t got = big_endian(4), count = non_neg();
+    const std::uint64_t at = position, got = big_endian(4), count = non_neg();
     if (got == 0 && count == 0) return 0;  // ABSENT
-    if (got != tag) throw corrupt("list tag " + std::to_string(got) + " where " + std::to_string(tag) + " belongs");
+    if (got != tag) {
+      position = at;  // the message names the tag's byte
+      throw corrupt("list tag " + std::to_string(got) + " where " + std::to_string(tag) + " belongs");
+    }
     if (count > (size - position) / least_bytes) throw cut();
     return count;
   };

@@ -553,6 +553,23 @@ TEST_F(NetcdfDataset, TruncatedClassicFileIsBadInputNamingTheCut) {
   }
 }
 
+// A classic header that is not cut but wrong (here the dimension list's
+// tag): netCDF-C refuses it ("Unknown file format"); the message says where.
+TEST_F(NetcdfDataset, CorruptClassicHeaderIsBadInputNamingTheByte) {
+  const std::string file = raw_file("corrupt.nc", 0, [](int id) {
+    int dim = -1, var = -1;
+    nc(nc_def_dim(id, "x", 2, &dim));
+    nc(nc_def_var(id, "u", NC_DOUBLE, 1, &dim, &var));
+  });
+  {
+    std::fstream bytes(file, std::ios::binary | std::ios::in | std::ios::out);
+    bytes.seekp(11);  // the last byte of NC_DIMENSION (0x0A), after the magic number and numrecs
+    bytes.put('\x0D');
+  }
+  EXPECT_EQ(input_error([&] { InputFile in(file, "expected a corrupt test file"); }),
+            file + ": header: not a valid CDF-1 NetCDF header: list tag 13 where 10 belongs at byte 8");
+}
+
 // The one exception to 4-byte record padding: a file whose only record
 // variable is of a 1- or 2-byte type packs its records (spec, "Note on
 // padding"); a reader that padded them would ask for bytes that never were.
