@@ -11,6 +11,10 @@ hycoast_add_gtest(test_propagator_validation LABELS propagator validation
   SOURCES test_validation.cpp
   LIBRARIES hycoast_propagator TIMEOUT 180)
 
+hycoast_add_gtest(test_propagator_breaking_runup LABELS propagator robustness validation
+  SOURCES test_breaking_runup.cpp
+  LIBRARIES hycoast_propagator TIMEOUT 120)
+
 hycoast_add_gtest(test_propagator_flume LABELS propagator
   SOURCES test_flume_runs.cpp
   LIBRARIES hycoast_propagator TIMEOUT 180)

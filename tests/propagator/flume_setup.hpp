@@ -2,7 +2,9 @@
 #pragma once
 
 #include <cmath>
+#include <fstream>
 #include <functional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -36,6 +38,61 @@ inline void run_until(Solver& solver, double end, const std::function<void(const
     solver.step(end - solver.time());
     observe(solver);
   }
+}
+
+// Surface elevation of the shoreward-most cell deeper than `wet_depth`: the
+// run-up's tip (its maximum over a run is the run-up R).
+inline double shoreline_elevation(const Solver& solver, double wet_depth) {
+  for (int i = solver.cell_count() - 1; i >= 0; --i) {
+    if (solver.depth(i) > wet_depth) return solver.eta(i);
+  }
+  return -INFINITY;
+}
+
+// Synolakis (1987) measured run-up on the 1:19.85 beach
+// (tests/propagator/data/synolakis_1987_runup/lab_runup.txt) at H/d =
+// `height_over_depth`: the least-squares line through the runs with
+// |H/d - height_over_depth| <= width, at height_over_depth (as
+// scripts/runup_compare.py), the number of runs and their RMS scatter about it.
+struct LabRunup {
+  double runup_over_depth = 0.0;
+  int runs = 0;
+  double scatter = 0.0;
+};
+inline LabRunup synolakis_lab_runup(double height_over_depth, double width) {
+  std::ifstream in(std::string(HYCOAST_SOURCE_DIR) + "/tests/propagator/data/synolakis_1987_runup/lab_runup.txt");
+  std::vector<double> h, r;
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream fields(line);
+    double ratio = 0.0, runup = 0.0;
+    if ((fields >> ratio >> runup) && std::abs(ratio - height_over_depth) <= width) {
+      h.push_back(ratio);
+      r.push_back(runup);
+    }
+  }
+  LabRunup lab;
+  lab.runs = static_cast<int>(h.size());
+  if (lab.runs < 2) return lab;
+  double mean_h = 0.0, mean_r = 0.0;
+  for (int i = 0; i < lab.runs; ++i) {
+    mean_h += h[i] / lab.runs;
+    mean_r += r[i] / lab.runs;
+  }
+  double covariance = 0.0, variance = 0.0;
+  for (int i = 0; i < lab.runs; ++i) {
+    covariance += (h[i] - mean_h) * (r[i] - mean_r);
+    variance += (h[i] - mean_h) * (h[i] - mean_h);
+  }
+  const double slope = variance > 0.0 ? covariance / variance : 0.0;
+  lab.runup_over_depth = mean_r + slope * (height_over_depth - mean_h);
+  for (int i = 0; i < lab.runs; ++i) {
+    const double residual = r[i] - (mean_r + slope * (h[i] - mean_h));
+    lab.scatter += residual * residual / lab.runs;
+  }
+  lab.scatter = std::sqrt(lab.scatter);
+  return lab;
 }
 
 // The solitary wave of the incident-signal library (Boussinesq form, Goring

@@ -123,33 +123,18 @@ double synolakis_runup(double manning_n) {
   const double time_scale = std::sqrt(depth / 9.81);
   double runup = 0.0;
   hp::testing::run_until(solver, 80.0 * time_scale, [&](const hp::Solver& s) {
-    for (int i = s.cell_count() - 1; i >= 0; --i) {
-      if (s.depth(i) > 1e-4 * depth) {
-        runup = std::max(runup, s.eta(i));
-        break;
-      }
-    }
+    runup = std::max(runup, hp::testing::shoreline_elevation(s, 1e-4 * depth));
   });
   return runup / depth;
 }
 
 TEST(Synolakis, SolitaryRunUpWithinTenPercentOfLab) {
-  // Lab run-up at H/d = 0.0185: the mean of the measurements at H/d = 0.018 and 0.019.
-  double lab = 0.0;
-  int count = 0;
-  std::ifstream in(kData + "synolakis_1987_runup/lab_runup.txt");
-  std::string line;
-  while (std::getline(in, line)) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream fields(line);
-    double h = 0.0, r = 0.0;
-    if ((fields >> h >> r) && std::abs(h - 0.0185) < 0.0006) {
-      lab += r;
-      ++count;
-    }
-  }
-  ASSERT_GT(count, 0);
-  lab /= count;
+  // Lab run-up at H/d = 0.0185: the line through the measurements at H/d =
+  // 0.018 and 0.019 (two each), i.e. their mean.
+  const hp::testing::LabRunup lab_runs = hp::testing::synolakis_lab_runup(0.0185, 0.0006);
+  ASSERT_GT(lab_runs.runs, 0);
+  const double lab = lab_runs.runup_over_depth;
+  const int count = lab_runs.runs;
   // The tank was glass-walled with a smooth beach: Manning's n = 0.010, the
   // textbook value for glass and smooth finished surfaces (Chow 1959, table 5-6).
   const double runup = synolakis_runup(0.010);

@@ -128,8 +128,9 @@ CaseSettings read_case(const CaseFile& file) {
 
   const CaseTable time = root.table("time");
   model.time.duration = time.required_number("duration", Range::positive());
-  model.time.courant_min = time.number("courant_min", 0.4, Range{0.0, 1.0, true});
-  model.time.courant_max = time.number("courant_max", 0.8, Range{0.0, 1.0, true});
+  const TimeSettings defaults;
+  model.time.courant_min = time.number("courant_min", defaults.courant_min, Range{0.0, 1.0, true});
+  model.time.courant_max = time.number("courant_max", defaults.courant_max, Range{0.0, 1.0, true});
   if (model.time.courant_min >= model.time.courant_max) time.fail("courant_min", "expected courant_min < courant_max");
   model.time.max_step = time.number("max_step", std::numeric_limits<double>::infinity(), Range::positive());
 

@@ -656,7 +656,14 @@ void Solver::update_breaking(double dt) {
     }
     const double rise = (eta_[i] - eta_old_[i]) / dt;
     const bool neighbour = (i > 0 && was[i - 1]) || (i + 1 < cells_ && was[i + 1]);
-    breaking_[i] = hydrostatic_front(rise, gravity_, h, was[i] != 0, neighbour, p.breaking_alpha,
+    // The steeper surface slope to a wet neighbour (a dry one's bed is no surface).
+    double slope = 0.0;
+    for (int n : {i - 1, i + 1}) {
+      if (n >= 0 && n < cells_ && eta_[n] - bed_[n] > p.dry_depth) {
+        slope = std::max(slope, std::abs(eta_[n] - eta_[i]) / dx_);
+      }
+    }
+    breaking_[i] = hydrostatic_front(rise, slope, gravity_, h, was[i] != 0, neighbour, p.breaking_alpha,
                                      p.breaking_beta)
                        ? 1
                        : 0;

@@ -54,15 +54,32 @@ HYCOAST_HOST_DEVICE inline double smagorinsky_viscosity(double smagorinsky_const
   return length * length * std::sqrt(2.0) * std::abs(velocity_gradient);
 }
 
+// The steepest surface of a wave that is not breaking: the limiting Stokes
+// wave has a crest angle of 120 degrees (Stokes 1880), a surface slope of
+// tan 30 deg = 0.577 (the HFA's alpha = 0.6 is the same bound on a front moving
+// at sqrt(g h): deta/dt = -sqrt(g h) deta/dx).
+constexpr double kLimitingWaveSlope = 0.57735026918962576;  // tan(pi/6)
+
 // Hydrostatic front approximation (Smit, Zijlema & Stelling 2013, eqs. 13-14): a
 // cell starts breaking when the surface rises faster than alpha sqrt(g h), and
 // keeps breaking while it rises faster than beta sqrt(g h) (beta < alpha). A
 // breaking cell carries no non-hydrostatic pressure, so the front turns into a
 // hydrostatic bore whose dissipation the momentum-conservative scheme gets right.
-HYCOAST_HOST_DEVICE inline bool hydrostatic_front(double surface_rise_rate, double gravity,
-                                                  double depth, bool was_breaking,
+// A cell is also hydrostatic while its surface, to a wet neighbour, is steeper
+// than the limiting wave's (`surface_slope`, the steeper of its two faces): a
+// bore's one-cell step or grid-scale roughness left behind it, which the layer
+// model cannot resolve. There the layer continuity's u dz/dx term at the
+// surface gives the cell a vertical velocity w ~ u deta/dx, the Keller-box
+// pressure that w needs (q ~ h dw / dt) pushes the water out of the cell, which
+// raises u and w again: a gain per step of order h |deta/dx| / dx, whatever the
+// time step (cases/solitary_runup, H/d = 0.3 on a 1:19.85 beach: in a one-cell
+// pit behind the bore q rose from 3 to 29 m2 s-2 in four steps, and the run
+// overflowed while the adaptive step shrank to 1e-143 s).
+HYCOAST_HOST_DEVICE inline bool hydrostatic_front(double surface_rise_rate, double surface_slope,
+                                                  double gravity, double depth, bool was_breaking,
                                                   bool neighbour_breaking, double alpha,
                                                   double beta) {
+  if (std::abs(surface_slope) > kLimitingWaveSlope) return true;
   const double celerity = std::sqrt(gravity * depth);
   if (surface_rise_rate > alpha * celerity) return true;
   return (was_breaking || neighbour_breaking) && surface_rise_rate > beta * celerity;
