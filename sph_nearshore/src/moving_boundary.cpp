@@ -414,8 +414,8 @@ std::string MovingBoundary::describe() const {
   out << "moving boundary: " << options_.file_name << " station '" << station_name_ << "' (x " << station_x_
       << " m, depth " << station_depth_ << " m), " << level_z_.size() << " rows";
   if (options_.row_spacing != dp) out << " " << options_.row_spacing << " m apart (the fluid's)";
-  out << " x " << options_.particle_layers << " columns, mapping " << (options_.mapping == LayerMapping::sigma ? "sigma" : "still_water")
-      << ", smoothing " << options_.smoothing_width << " m, drift ";
+  out << " x " << options_.particle_layers << " columns, mapping "
+      << (options_.mapping == LayerMapping::sigma ? "sigma" : "still_water") << ", smoothing " << options_.smoothing_width << " m, drift ";
   switch (options_.drift) {
     case DriftRemoval::none: out << "kept"; break;
     case DriftRemoval::record_mean: out << "record mean removed"; break;
