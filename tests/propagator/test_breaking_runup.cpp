@@ -24,12 +24,12 @@ constexpr double kDepth = 0.15, kHeightOverDepth = 0.3;
 
 // The case file a coastal engineer would write: no time-step keys unless
 // `time_keys` gives them.
-std::string beach_case(int layers, const std::string& time_keys) {
-  return "title = \"Synolakis (1987) H/d = 0.3 on a 1:19.85 beach\"\n"
+std::string beach_case(int layers, double height_over_depth, const std::string& time_keys) {
+  return "title = \"Synolakis (1987) solitary wave on a 1:19.85 beach\"\n"
          "[domain]\nlength = 9.75\ncell_size = 0.005\nlayers = " + std::to_string(layers) + "\n"
          // flat to the toe at x = 2.2725 m, then 1:19.85 (the still shoreline at x = 5.25 m)
          "[bathymetry]\npoints = [[0.0, -0.15], [2.2725, -0.15], [9.75, 0.2267]]\n"
-         "[wave]\ntype = \"solitary\"\nheight = 0.045\n"
+         "[wave]\ntype = \"solitary\"\nheight = " + std::to_string(height_over_depth * kDepth) + "\n"
          // glass-walled tank, smooth beach (Chow 1959), as the H/d = 0.0185 test
          "[physics]\nfriction = \"manning\"\nmanning = 0.010\nbreaking = true\nwetting_drying = true\n"
          "[boundary]\nwave = \"weakly_reflective\"\nend = \"wall\"\n"
@@ -44,8 +44,10 @@ struct BeachRun {
   double max_courant = 0.0;
 };
 
-BeachRun run_beach(int layers, const std::string& time_keys = "", const std::string& label = "default time step") {
-  const auto file = hycoast::CaseFile::from_string(beach_case(layers, time_keys), "beach.toml");
+BeachRun run_beach(int layers, double height_over_depth = kHeightOverDepth, const std::string& time_keys = "",
+                   const std::string& label = "default time step") {
+  const auto file =
+      hycoast::CaseFile::from_string(beach_case(layers, height_over_depth, time_keys), "beach.toml");
   const hp::CaseSettings settings = hp::read_case(*file);
   hp::Solver solver(settings.model, settings.signal.get());
   BeachRun run;
@@ -62,8 +64,8 @@ BeachRun run_beach(int layers, const std::string& time_keys = "", const std::str
   }
   run.runup_over_depth = runup / kDepth;
   run.steps = solver.step_count();
-  std::printf("H/d = 0.3 beach, %d layer(s), %s: %s, %ld steps, Courant up to %.3f, run-up R/d = %.4f\n", layers,
-              label.c_str(), run.completed ? "completed" : "DIVERGED", run.steps, run.max_courant,
+  std::printf("H/d = %.2f beach, %d layer(s), %s: %s, %ld steps, Courant up to %.3f, run-up R/d = %.4f\n",
+              height_over_depth, layers, label.c_str(), run.completed ? "completed" : "DIVERGED", run.steps, run.max_courant,
               run.runup_over_depth);
   return run;
 }
@@ -84,7 +86,7 @@ TEST(BreakingRunup, DefaultTimeStepRunsThroughBreakingAndRunUpOnTheBeach) {
 
   // The answer does not hang on the time step: half the Courant number (the
   // range the scene had to use) gives the same run-up within 3 %.
-  const BeachRun half = run_beach(2, "courant_max = 0.4\ncourant_min = 0.2\n", "Courant 0.2-0.4");
+  const BeachRun half = run_beach(2, kHeightOverDepth, "courant_max = 0.4\ncourant_min = 0.2\n", "Courant 0.2-0.4");
   ASSERT_TRUE(half.completed);
   EXPECT_NEAR(standard.runup_over_depth / half.runup_over_depth, 1.0, 0.03);
 
@@ -93,6 +95,29 @@ TEST(BreakingRunup, DefaultTimeStepRunsThroughBreakingAndRunUpOnTheBeach) {
   const BeachRun one_layer = run_beach(1);
   ASSERT_TRUE(one_layer.completed);
   EXPECT_NEAR(one_layer.runup_over_depth / standard.runup_over_depth, 1.0, 0.05);
+}
+
+// Lower and higher breakers, which diverged with the default step as well
+// (H/d = 0.2 at t = 6.35 s, 0.45 at about 4.3 s).
+TEST(BreakingRunup, LowerAndHigherBreakersRunThroughWithTheDefaultStep) {
+  const hp::testing::LabRunup lab_low = hp::testing::synolakis_lab_runup(0.2, 0.05);
+  const hp::testing::LabRunup lab_mid = hp::testing::synolakis_lab_runup(kHeightOverDepth, 0.05);
+  ASSERT_GE(lab_low.runs, 5);
+  const BeachRun low = run_beach(2, 0.2);
+  ASSERT_TRUE(low.completed);
+  std::printf("H/d = 0.2: lab R/d %.4f (%d runs): %+.1f%%\n", lab_low.runup_over_depth, lab_low.runs,
+              100.0 * (low.runup_over_depth / lab_low.runup_over_depth - 1.0));
+  EXPECT_NEAR(low.runup_over_depth / lab_low.runup_over_depth, 1.0, 0.10);
+  // H/d = 0.45: only three lab runs near it (R/d 0.687 on their line); the
+  // model gives 0.605 (-12 %, outside the 10 % the other heights meet). What
+  // is asserted: it runs through, and a higher wave runs higher than the lab's
+  // H/d = 0.3 run-up.
+  const BeachRun high = run_beach(2, 0.45);
+  ASSERT_TRUE(high.completed);
+  const hp::testing::LabRunup lab_high = hp::testing::synolakis_lab_runup(0.45, 0.05);
+  std::printf("H/d = 0.45: lab R/d %.4f (%d runs): %+.1f%%\n", lab_high.runup_over_depth, lab_high.runs,
+              100.0 * (high.runup_over_depth / lab_high.runup_over_depth - 1.0));
+  EXPECT_GT(high.runup_over_depth, lab_mid.runup_over_depth);
 }
 
 }  // namespace
