@@ -3,7 +3,7 @@
 // (1987), H/d = 0.3 on a 1:19.85 beach at d = 0.15 m, cells d/30, two layers,
 // wetting/drying and the hydrostatic front approximation (the stage one of
 // cases/solitary_runup, without its outputs). With the default Courant range
-// [0.4, 0.8] this run diverged at t = 4.88 s, during the bore's run-up: a
+// [0.4, 0.8] this run diverged at t = 4.9 s, during the bore's run-up: a
 // one-cell pit behind the bore grew whatever the time step (physics.hpp,
 // hydrostatic_front); one layer diverged at every courant_max down to 0.4.
 #include <gtest/gtest.h>
