@@ -101,6 +101,16 @@ struct LinearWave {
   }
 };
 
+// The linear wave's record (4 layers, 6 s every 0.05 s) with the provenance a
+// boundary file on disk needs: the tests that write one and read it back.
+BoundaryData linear_wave_file_data(const LinearWave& wave) {
+  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
+                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  data.header.provenance.title = "synthetic";
+  data.header.provenance.output_interval = 0.05;
+  return data;
+}
+
 TEST(MovingBoundary, UniformVelocityGivesExactDisplacement) {
   const double depth = 0.4, dp = 0.02, u0 = 0.13;
   const BoundaryData data = make_data(depth, 4, 20.0, 0.05, [](double) { return 0.0; },
@@ -363,8 +373,7 @@ namespace {
 // The [moving_boundary] table of an SPH case file, reading a real boundary file.
 TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
   const LinearWave wave;
-  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
-                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  BoundaryData data = linear_wave_file_data(wave);
   // Two stations: the second one is the MB.
   data.header.stations.push_back({"far", 12.0, 0.0, wave.depth});
   const std::size_t layers = data.header.layer_count();
@@ -383,8 +392,6 @@ TEST(MovingBoundary, FromCaseReadsTheBoundaryFileAndItsStation) {
   data.u = u;
   data.w = w;
   data.z_interface = z;
-  data.header.provenance.title = "synthetic";
-  data.header.provenance.output_interval = 0.05;
   const std::string path = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/from_case.nc";
   hycoast::boundary::write_file(path, data);
 
@@ -420,10 +427,7 @@ namespace {
 // a message naming the file and the field, and no output, before any particle moves.
 TEST(MovingBoundaryCli, BadInputExitsTwoBeforeAnyParticleMoves) {
   const LinearWave wave;
-  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
-                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
-  data.header.provenance.title = "synthetic";
-  data.header.provenance.output_interval = 0.05;
+  BoundaryData data = linear_wave_file_data(wave);
   const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/cli";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
@@ -476,10 +480,7 @@ namespace {
 TEST(MovingBoundaryScene, RowsLieOnTheFluidRowsWhereTheDepthIsNoWholeNumberOfDp) {
   const LinearWave wave;  // depth 0.4 m
   const double dp = 0.021, margin = 0.05;  // 0.4 / 0.021 = 19.05: 19 rows of 0.02105 m
-  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
-                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
-  data.header.provenance.title = "synthetic";
-  data.header.provenance.output_interval = 0.05;
+  BoundaryData data = linear_wave_file_data(wave);
   const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/rows";
   std::filesystem::create_directories(dir);
   hycoast::boundary::write_file(dir + "/b.nc", data);
