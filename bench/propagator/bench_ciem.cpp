@@ -4,8 +4,13 @@
 // wetting/drying, 2640 s of waves) on one core, then shorter runs for the cost
 // per cell-layer-step and its scaling with cells and layers, hydrostatic
 // 1-layer vs non-hydrostatic. Prints a Markdown table and writes it to
-// bench_propagator_ciem.md (and .csv) in the working directory.
+// bench_propagator_ciem.md (and .csv) in the working directory. The full run
+// also reports its largest surface elevation, its run-up (the highest
+// shoreline: the surface of the landward-most wet cell) and the SHA-256 of its
+// final state (eta, u, w, q as stored doubles), so that a faster step can be
+// shown to give the same results, bit for bit or to round-off.
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -19,6 +24,7 @@
 #include "hycoast/input_error.hpp"
 #include "hycoast/propagator/case_settings.hpp"
 #include "hycoast/propagator/solver.hpp"
+#include "hycoast/timeseries_writer.hpp"
 
 namespace hp = hycoast::propagator;
 
@@ -40,6 +46,8 @@ struct Result {
   int cells = 0, layers = 0;
   long steps = 0;
   double simulated = 0.0, cpu = 0.0, wall = 0.0;
+  double max_eta = 0.0, runup = 0.0;  // m, over the whole run
+  std::string state_sha256;           // of the final eta, u, w, q
   double ns_per_cell_layer_step() const { return 1e9 * cpu / (double(steps) * cells * layers); }
 };
 
@@ -49,7 +57,20 @@ Result run(const std::string& label, int layers, bool nonhydrostatic, double cel
   hp::Solver solver(settings.model, settings.signal.get());
   const std::clock_t cpu0 = std::clock();
   const auto wall0 = std::chrono::steady_clock::now();
-  while (solver.time() < duration * (1 - 1e-12)) solver.step(duration - solver.time());
+  const double dry_depth = settings.model.physics.dry_depth;
+  double max_eta = -1e300, runup = -1e300;
+  // The surface maxima are read after every step (a loop over the cells, well
+  // under 1 % of a non-hydrostatic step): they are part of the timed loop.
+  while (solver.time() < duration * (1 - 1e-12)) {
+    solver.step(duration - solver.time());
+    int shoreline = -1;
+    for (int i = 0; i < solver.cell_count(); ++i) {
+      if (solver.depth(i) <= dry_depth) continue;
+      max_eta = std::max(max_eta, solver.eta(i));
+      shoreline = i;
+    }
+    if (shoreline >= 0) runup = std::max(runup, solver.eta(shoreline));
+  }
   Result r;
   r.cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
@@ -58,6 +79,21 @@ Result run(const std::string& label, int layers, bool nonhydrostatic, double cel
   r.layers = solver.layer_count();
   r.steps = solver.step_count();
   r.simulated = duration;
+  r.max_eta = max_eta;
+  r.runup = runup;
+  std::string state;
+  auto append = [&state](double value) { state.append(reinterpret_cast<const char*>(&value), sizeof value); };
+  for (int i = 0; i < r.cells; ++i) append(solver.eta(i));
+  for (int j = 0; j <= r.cells; ++j) {
+    for (int k = 0; k < r.layers; ++k) append(solver.u(j, k));
+  }
+  for (int i = 0; i < r.cells; ++i) {
+    for (int k = 0; k <= r.layers; ++k) {
+      append(solver.w(i, k));
+      append(solver.q(i, k));
+    }
+  }
+  r.state_sha256 = hycoast::sha256_hex(state);
   std::fprintf(stderr, "  %-44s %8.2f s CPU\n", label.c_str(), r.cpu);
   return r;
 }
@@ -101,6 +137,10 @@ int main(int argc, char** argv) {
                   "\nFull CIEM run: %.2f s CPU on one core (target < 5 s; SWASH 5.01 on this machine: 53-75 s), "
                   "hydrostatic 1 layer %.1fx cheaper per step than 8 non-hydrostatic layers.\n",
                   target.cpu, (results[5].cpu / results[5].steps) / (results[1].cpu / results[1].steps));
+    table << line;
+    std::snprintf(line, sizeof line,
+                  "Full run: %ld steps, max eta %.6f m, run-up %.6f m above still water, final state SHA-256 %s\n",
+                  target.steps, target.max_eta, target.runup, target.state_sha256.c_str());
     table << line;
     std::fputs(table.str().c_str(), stdout);
     std::ofstream("bench_propagator_ciem.md") << table.str();
