@@ -15,3 +15,6 @@ hycoast_add_gtest(test_sph_restart LABELS sph
 add_dependencies(test_sph_restart sph_nearshore)
 hycoast_add_gtest(test_sph_fluid_rows LABELS sph
   SOURCES test_sph_fluid_rows.cpp LIBRARIES hycoast_sph TIMEOUT 120)
+hycoast_add_gtest(test_sph_robustness LABELS sph robustness
+  SOURCES test_sph_robustness.cpp LIBRARIES hycoast_sph TIMEOUT 300)
+add_dependencies(test_sph_robustness sph_nearshore)
