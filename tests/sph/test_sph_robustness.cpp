@@ -257,4 +257,135 @@ INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
 INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values("mdbc"),
                          [](const auto& info) { return info.param; });
 
+// Steep waves from a piston break on a 1:3 slope, run up over its crest and
+// hit the flume's end wall: d = 0.2 m, T = 1 s (kd = 1.04), stroke 0.08 m, so
+// H = 0.08 m by Biesel (H/d = 0.4, H/L = 0.066, Iribarren number 1.5: plunging
+// to collapsing; run-up about 1.5 H, above the crest at +0.033 m). dp = d/10,
+// four waves after a 1 s ramp. The paddle must never pass through the fluid.
+TEST(SphPistonBreaking, SteepSlopeAndEndWallStayPhysical) {
+  omp_set_num_threads(1);
+  const double duration = 5.0;
+  CaseSetup setup = sph_test::setup_from_text(R"(
+[simulation]
+dp = 0.0133333333333
+duration = 5.0
+[physics]
+boundary = "dbc"
+[domain]
+x_min = 0.0
+x_max = 1.9
+wall_top = 0.4
+left_wall = false
+[seabed]
+points = [[0.0, -0.2], [0.9, -0.2], [1.6, 0.0333333333333], [1.9, 0.0333333333333]]
+[[fluid]]
+z_max = 0.0
+[[piston]]
+x = 0.0
+stroke = 0.1
+period = 1.0
+ramp = 1.0
+)", "piston_breaking.toml");
+  const long estimate = estimated_steps(setup);
+  const double estimate_dt = estimated_time_step(setup);
+  Solids solids;
+  solids.wall_right = 1.9;
+  solids.bed = &setup.bed;
+  Solver solver(std::move(setup.scene));
+  for (std::size_t b = 0; b < solver.bodies().size(); ++b)
+    if (solver.bodies()[b].motion) solids.paddles.push_back(int(b));
+  ASSERT_EQ(solids.paddles.size(), 1u);
+  const int fluid = solver.fluid_count();
+  const double mass0 = solver.fluid_mass();
+  const Watch w = run_watched(solver, solids, duration, 0.0);
+  report("piston breaking", w, estimate, estimate_dt);
+  int over_crest = 0;
+  const ParticleArrays& p = solver.particles();
+  for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) over_crest += p.x[i] > 1.6;
+  std::cout << "fluid particles over the crest at the end: " << over_crest << " of " << fluid << "\n";
+
+  EXPECT_EQ(w.non_finite, 0);
+  EXPECT_EQ(w.penetrations, 0);
+  EXPECT_EQ(solver.fluid_count(), fluid);
+  EXPECT_EQ(solver.removed_count(), 0);
+  EXPECT_DOUBLE_EQ(solver.fluid_mass(), mass0);
+  EXPECT_GT(over_crest, 0) << "the waves run up over the crest to the end wall";
+  // Weak compressibility as in the dam break: the water hammer of the
+  // fastest particle bounds the density excursions.
+  const double c0 = solver.sound_speed();
+  EXPECT_LT(w.max_speed, 0.5 * c0);
+  EXPECT_LT(w.max_compression, w.max_speed / c0);
+  EXPECT_LT(w.max_expansion, w.max_speed / c0);
+  EXPECT_LT(double(w.strained) / w.particle_steps, 2e-3);
+  EXPECT_LT(w.steps, 2 * estimate);
+  EXPECT_GT(w.steps, estimate / 2);
+  EXPECT_GT(w.min_time_step, estimate_dt / 3);
+}
+
+// A run that cannot stay physical stops cleanly. A 0.6 m column with
+// coefsound 1 (c0 = sqrt(g H): the collapse runs at Mach 2), CFL 1, no
+// viscosity and no diffusion: the Tait pressure cannot hold the column (its
+// bed density, (1 + 7)^(1/7) = 1.35 rho0, is past the loss limit 1.3 at
+// t = 0), particles are lost to the density limits until none is left at
+// t = 4.19 s. The command must exit 3 with a message naming the time and
+// the cause, print no summary, and leave no partial output: no gauge file
+// (its record is incomplete), no temporary file, the snapshots written before
+// the failure whole.
+TEST(SphDiverging, StopsWithStatusThreeAndNoPartialOutput) {
+  const std::string exe = std::string(HYCOAST_BINARY_DIR) + "/sph_nearshore/sph_nearshore";
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/sph/diverging_test";
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  {
+    std::ofstream f(dir + "/diverging.toml");
+    f << "[simulation]\ndp = 0.02\nduration = 5.0\n"
+      << "[physics]\ncoefsound = 1.0\ncfl = 1.0\nalpha = 0.0\ndensity_diffusion = \"none\"\n"
+      << "[domain]\nx_min = 0.0\nx_max = 1.0\nwall_top = 1.0\n[seabed]\nz = 0.0\n"
+      << "[[fluid]]\nx_max = 0.3\nz_max = 0.6\n"
+      << "[output]\ngauge_interval = 0.01\nsnapshot_interval = 0.5\n"
+      << "[[gauge]]\nname = \"H1\"\nx = 0.5\n";
+  }
+  const std::string out = dir + "/out";
+  const int status = std::system((exe + " " + dir + "/diverging.toml -o " + out + " -q -t 1 > " + dir +
+                                  "/stdout.txt 2> " + dir + "/stderr.txt")
+                                     .c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 3);
+  auto read = [](const std::string& path) {
+    std::ifstream in(path);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string err = read(dir + "/stderr.txt");
+  std::cout << "stderr: " << err;
+  EXPECT_NE(err.find("numerical failure"), std::string::npos) << err;
+  EXPECT_NE(err.find("every fluid particle"), std::string::npos) << err;
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(err, m, std::regex("at t = ([0-9.]+) s"))) << err;
+  const double failed_at = std::stod(m[1]);
+  EXPECT_GT(failed_at, 0.0);
+  EXPECT_LT(failed_at, 5.0);
+  EXPECT_EQ(read(dir + "/stdout.txt"), "") << "no summary line after a failure";
+  int snapshots = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(out)) {
+    const std::string name = entry.path().filename().string();
+    EXPECT_EQ(name.find(".partial"), std::string::npos) << name;
+    EXPECT_NE(name.substr(0, 7), "gauges_") << name << ": a gauge file of an incomplete run";
+    if (entry.path().extension() == ".vtu") {
+      ++snapshots;
+      const std::string text = read(entry.path().string());
+      EXPECT_NE(text.find("</VTKFile>"), std::string::npos) << name << " is cut";
+    }
+  }
+  // One snapshot every 0.5 s up to the failure, all listed in the collection.
+  EXPECT_EQ(snapshots, int(std::floor(failed_at / 0.5)) + 1);
+  const std::string pvd = read(out + "/particles.pvd");
+  EXPECT_NE(pvd.find("</VTKFile>"), std::string::npos);
+  EXPECT_NE(pvd.find("particles_" + std::string(4 - std::to_string(snapshots - 1).size(), '0') +
+                     std::to_string(snapshots - 1) + ".vtu"),
+            std::string::npos)
+      << pvd;
+}
+
 }  // namespace
