@@ -15,15 +15,14 @@
 //   of the estimate's acoustic step.
 // And a run that cannot stay physical must stop with exit status 3, a message
 // naming the time and the cause, and no partial output file.
+// Each test prints what it measured (the numbers behind the bounds).
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <algorithm>
 #include <array>
 #include <chrono>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -72,16 +71,16 @@ struct Solids {
 
 // The worst values seen over a run, checked after every step.
 struct Watch {
-  long non_finite = 0;        // particle-steps with a non-finite field
-  long penetrations = 0;      // fluid particle-steps deeper than dp/2 inside a solid
-  double max_depth = 0;       // m, the deepest fluid centre inside a solid
-  long strained = 0;          // fluid particle-steps with |rho/rho0 - 1| > 0.05
-  long particle_steps = 0;    // fluid particle-steps
-  double max_compression = 0;  // max rho/rho0 - 1 of the fluid
-  double max_expansion = 0;    // max 1 - rho/rho0 of the fluid
-  double max_speed = 0;       // m/s
+  long non_finite = 0;                // particle-steps with a non-finite field
+  long penetrations = 0;              // fluid particle-steps deeper than dp/2 inside a solid
+  double max_depth = 0;               // m, the deepest fluid centre inside a solid
+  long strained = 0;                  // fluid particle-steps with |rho/rho0 - 1| > 0.05
+  long particle_steps = 0;            // fluid particle-steps
+  double max_compression = 0;         // max rho/rho0 - 1 of the fluid
+  double max_expansion = 0;           // max 1 - rho/rho0 of the fluid
+  double max_speed = 0;               // m/s
   double max_energy_growth = -1e300;  // (E - E0) / released potential energy
-  double min_time_step = 1e300;  // s, Monaghan & Kos (steps never capped here)
+  double min_time_step = 1e300;       // s, Monaghan & Kos (steps never capped here)
   long steps = 0;
   double wall_seconds = 0;
 };
@@ -89,7 +88,7 @@ struct Watch {
 long estimated_steps(const CaseSetup& setup) {
   const std::string text = estimate(setup, 1);
   std::smatch m;
-  if (!std::regex_search(text, m, std::regex("expected steps: about ([0-9.e+]+) \\(dt about ([0-9.e+-]+) s")))
+  if (!std::regex_search(text, m, std::regex("expected steps: about ([0-9.e+]+)")))
     throw std::runtime_error("no step count in --estimate's text:\n" + text);
   return std::lround(std::stod(m[1]));
 }
@@ -124,9 +123,8 @@ Watch run_watched(Solver& solver, const Solids& solids, double end, double relea
     }
     for (int i = 0; i < solver.particle_count(); ++i) {
       const double x = p.x[i], z = p.z[i];
-      if (!(std::isfinite(x) && std::isfinite(z) && std::isfinite(double(p.vx[i])) &&
-            std::isfinite(double(p.vz[i])) && std::isfinite(double(p.density[i])) &&
-            std::isfinite(double(p.pressure[i])))) {
+      if (!(std::isfinite(x) && std::isfinite(z) && std::isfinite(double(p.vx[i])) && std::isfinite(double(p.vz[i])) &&
+            std::isfinite(double(p.density[i])) && std::isfinite(double(p.pressure[i])))) {
         ++w.non_finite;
         continue;
       }
@@ -154,10 +152,12 @@ Watch run_watched(Solver& solver, const Solids& solids, double end, double relea
 void report(const std::string& name, const Watch& w, long estimate, double estimate_dt) {
   std::cout << name << ": " << w.steps << " steps (estimate " << estimate << "), dt min " << w.min_time_step
             << " s (estimate " << estimate_dt << "), rho/rho0 in [" << 1 - w.max_expansion << ", "
-            << 1 + w.max_compression << "], max speed " << w.max_speed << " m/s, energy growth "
-            << w.max_energy_growth << " of the released potential energy, "
-            << double(w.strained) / w.particle_steps << " of the particle-steps beyond 5 %, " << w.penetrations
-            << " penetrations deeper than dp/2 (deepest " << w.max_depth << " m), " << w.non_finite << " non-finite, " << w.wall_seconds << " s wall\n";
+            << 1 + w.max_compression << "], max speed " << w.max_speed << " m/s, ";
+  if (w.max_energy_growth > -1e300)
+    std::cout << "energy growth " << w.max_energy_growth << " of the released potential energy, ";
+  std::cout << double(w.strained) / w.particle_steps << " of the particle-steps beyond 5 %, " << w.penetrations
+            << " penetrations deeper than dp/2 (deepest " << w.max_depth << " m), " << w.non_finite << " non-finite, "
+            << w.wall_seconds << " s wall\n";
   ::testing::Test::RecordProperty("steps", std::to_string(w.steps));
   ::testing::Test::RecordProperty("max_compression", std::to_string(w.max_compression));
   ::testing::Test::RecordProperty("max_expansion", std::to_string(w.max_expansion));
@@ -176,7 +176,8 @@ std::string overtopping_case(const std::string& boundary) {
 dp = 0.01
 duration = 1.2
 [physics]
-boundary = ")" + boundary + R"("
+boundary = ")" +
+         boundary + R"("
 boundary_layers = 3
 [domain]
 x_min = 0.0
@@ -258,11 +259,17 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values(
                          [](const auto& info) { return info.param; });
 
 // Steep waves from a piston break on a 1:3 slope, run up over its crest and
-// hit the flume's end wall: d = 0.2 m, T = 1 s (kd = 1.04), stroke 0.08 m, so
-// H = 0.08 m by Biesel (H/d = 0.4, H/L = 0.066, Iribarren number 1.5: plunging
-// to collapsing; run-up about 1.5 H, above the crest at +0.033 m). dp = d/10,
-// four waves after a 1 s ramp. The paddle must never pass through the fluid.
-TEST(SphPistonBreaking, SteepSlopeAndEndWallStayPhysical) {
+// hit the flume's end wall: d = 0.2 m, T = 1 s (kd = 1.04), stroke 0.1 m, so
+// H = 0.10 m by Biesel (H/d = 0.5, H/L = 0.085, Iribarren number 1.3:
+// plunging; run-up above the crest at +0.033 m). dp = d/15, four waves after
+// a 1 s ramp, both boundary types. The paddle must never pass through the
+// fluid. Measured: rho/rho0 in [0.939, 1.068] (dbc) and [0.921, 1.106]
+// (mdbc), fastest particle 2.1 and 2.9 m/s (0.15 and 0.21 c0), deepest
+// centre past a face 0 and 0.29 dp, 35-37 of 1350 particles over the crest
+// at the end, steps within 5 % of --estimate's.
+class SphPistonBreaking : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SphPistonBreaking, SteepSlopeAndEndWallStayPhysical) {
   omp_set_num_threads(1);
   const double duration = 5.0;
   CaseSetup setup = sph_test::setup_from_text(R"(
@@ -270,7 +277,7 @@ TEST(SphPistonBreaking, SteepSlopeAndEndWallStayPhysical) {
 dp = 0.0133333333333
 duration = 5.0
 [physics]
-boundary = "dbc"
+boundary = ")" + GetParam() + R"("
 [domain]
 x_min = 0.0
 x_max = 1.9
@@ -285,7 +292,8 @@ x = 0.0
 stroke = 0.1
 period = 1.0
 ramp = 1.0
-)", "piston_breaking.toml");
+)",
+                                              "piston_breaking.toml");
   const long estimate = estimated_steps(setup);
   const double estimate_dt = estimated_time_step(setup);
   Solids solids;
@@ -298,7 +306,7 @@ ramp = 1.0
   const int fluid = solver.fluid_count();
   const double mass0 = solver.fluid_mass();
   const Watch w = run_watched(solver, solids, duration, 0.0);
-  report("piston breaking", w, estimate, estimate_dt);
+  report("piston breaking " + GetParam(), w, estimate, estimate_dt);
   int over_crest = 0;
   const ParticleArrays& p = solver.particles();
   for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) over_crest += p.x[i] > 1.6;
@@ -321,6 +329,9 @@ ramp = 1.0
   EXPECT_GT(w.steps, estimate / 2);
   EXPECT_GT(w.min_time_step, estimate_dt / 3);
 }
+
+INSTANTIATE_TEST_SUITE_P(Boundaries, SphPistonBreaking, ::testing::Values("dbc", "mdbc"),
+                         [](const auto& info) { return info.param; });
 
 // A run that cannot stay physical stops cleanly. A 0.6 m column with
 // coefsound 1 (c0 = sqrt(g H): the collapse runs at Mach 2), CFL 1, no
@@ -346,9 +357,9 @@ TEST(SphDiverging, StopsWithStatusThreeAndNoPartialOutput) {
       << "[[gauge]]\nname = \"H1\"\nx = 0.5\n";
   }
   const std::string out = dir + "/out";
-  const int status = std::system((exe + " " + dir + "/diverging.toml -o " + out + " -q -t 1 > " + dir +
-                                  "/stdout.txt 2> " + dir + "/stderr.txt")
-                                     .c_str());
+  const int status = std::system(
+      (exe + " " + dir + "/diverging.toml -o " + out + " -q -t 1 > " + dir + "/stdout.txt 2> " + dir + "/stderr.txt")
+          .c_str());
   ASSERT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 3);
   auto read = [](const std::string& path) {
