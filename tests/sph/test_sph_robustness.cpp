@@ -216,13 +216,14 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   int behind = 0;
   const ParticleArrays& p = solver.particles();
   for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) behind += p.x[i] > 0.76;
+  std::cout << "fluid particles behind the obstacle at the end: " << behind << " of " << fluid << "\n";
 
   EXPECT_EQ(w.non_finite, 0);
   EXPECT_EQ(w.penetrations, 0);
   EXPECT_EQ(solver.fluid_count(), fluid);
   EXPECT_EQ(solver.removed_count(), 0);
   EXPECT_DOUBLE_EQ(solver.fluid_mass(), mass0);
-  EXPECT_GT(behind, fluid / 4) << "the jet overtops the obstacle";
+  EXPECT_GT(behind, fluid / 4) << "the jet overtops the obstacle";  // measured 516 of 1200
   // Weak compressibility. The mean flow's density error is (U/c0)^2 / 2, 2 %
   // at the front speed U = 2 sqrt(gH) (c0 = 10 sqrt(gH)); an impact adds a
   // water hammer of rho0 c0 U, i.e. |rho/rho0 - 1| up to U/c0 for a short
