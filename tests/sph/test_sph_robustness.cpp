@@ -3,8 +3,10 @@
 // run is checked against invariants that hold for any correct solver:
 // - every particle (fluid and boundary) finite in position, velocity, density
 //   and pressure;
-// - no fluid particle centre inside a solid: behind a wall face, below the
-//   bed, inside a [[structure]] polygon, behind the piston paddle's face;
+// - no fluid particle centre deeper than dp/2 inside a solid (behind a wall
+//   face, below the bed, inside a [[structure]] polygon, behind the piston
+//   paddle's face): dp/2 inside is the centre line of the first boundary
+//   layer, so a particle past it has gone between the wall's particles;
 // - mass exact: no fluid particle removed (the domains are closed);
 // - weak compressibility: |rho/rho0 - 1| of the fluid below a bound set from
 //   the impact's water-hammer estimate (each test says how);
@@ -210,9 +212,9 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   const int fluid = solver.fluid_count();
   const double mass0 = solver.fluid_mass();
   const double released = mass0 * g * H / 2;  // potential energy of the column above the bed
-  // The jet must really go over: fluid behind the obstacle at the end.
   const Watch w = run_watched(solver, solids, duration, released);
   report("overtopping " + GetParam(), w, estimate, estimate_dt);
+  // The jet must really go over: fluid behind the obstacle at the end.
   int behind = 0;
   const ParticleArrays& p = solver.particles();
   for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) behind += p.x[i] > 0.76;
@@ -253,9 +255,11 @@ INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
 // inside it, a fast sheet on the bed 0.47 dp); with the obstacle 0.075 m high
 // (its top then dp/2 off the lattice) particles went through all three layers
 // of the right wall, 2.9 dp, at the jet's impact (t = 0.69 s, rho 0.77 rho0,
-// moving outwards). Where the film is thin the ghost-node interpolation finds
-// little fluid, the wall particle is clamped to rho0, so p = 0 and nothing
-// pushes the film out. Enabled once the solver keeps mDBC walls tight.
+// moving outwards). Without the obstacle both types pass (mDBC deepest
+// 0.38 dp). Likely cause, not yet proven: where the film is thin its ghost
+// nodes find little fluid, the wall particles are clamped to rho0, so p_b = 0
+// and nothing pushes the film out (DBC's wall density rises as fluid comes
+// near). Enabled once the solver keeps mDBC walls tight.
 INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values("mdbc"),
                          [](const auto& info) { return info.param; });
 
