@@ -274,7 +274,9 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
   line << steps_here / std::max(summary.wall_time, 1e-9) << " steps/s, "
        << interactions_here / std::max(summary.wall_time, 1e-9) << " particle interactions/s, "
        << solver.backend_description() << "); particles: " << summary.fluid << " fluid ("
-       << summary.removed << " removed), " << summary.boundary << " boundary ("
+       << summary.removed << " removed"
+       << (summary.removed > 0 ? ": left the domain, non-finite or density outside 0.7-1.3 rho0" : "") << "), "
+       << summary.boundary << " boundary ("
        << summary.moving_boundary << " moving); " << physics_text << bodies;
   if (!setup.fluid_rows.empty()) line << "; " << setup.fluid_rows;
   if (checkpointed) line << "; resume with --restart " << checkpoint_path;

@@ -335,7 +335,8 @@ void Solver::step(double max_dt) {
     p_.resize(p_.size() - lost);  // the compacted state on the CPU, the mirror of the device's
     fresh_ = false;
     if (fluid_count() == 0)
-      throw NumericalError("every fluid particle left the domain or became non-finite at t = " +
+      throw NumericalError("every fluid particle was removed (left the domain, became non-finite or left the "
+                           "density range 0.7-1.3 rho0, backend_rules.hpp) at t = " +
                            std::to_string(counters_.time) + " s");
   }
   const int interval = std::max(1, scene_.physics.reorder_interval);
