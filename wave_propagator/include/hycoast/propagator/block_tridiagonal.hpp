@@ -3,43 +3,41 @@
 // layer interfaces below the surface), coupled only to the two neighbouring
 // cells. Block Thomas algorithm (block LU without pivoting between blocks,
 // partial pivoting inside each diagonal block): O(N K^3) per solve, no
-// iterations. Each diagonal block is eliminated by Gauss-Jordan on [D | U | r]
-// (fixed K) or by LU and substitutions (any K at run time).
+// iterations.
+//
+// Blocks are stored column by column, so that a column of a block is one
+// contiguous vector of its K rows. Each diagonal block is eliminated by
+// Gauss-Jordan on columns: per pivot, the multipliers of all rows form one
+// vector and every column is updated by one vector operation, with no row
+// ever moved (the pivot rows are remembered and the solution read from them
+// at the end). For 8 layers on a processor with AVX-512 a column is one
+// register and the whole elimination of [D | U | r] (17 columns) runs in
+// registers; other layer counts run the same algorithm on columns in memory.
 //
 // The layer count is a template parameter so that the common cases (1..8
 // layers) run fixed-size loops the compiler unrolls and vectorises; Layers = 0
-// serves any K at run time. Blocks are row-major; the couplings are sparse
-// (a layer's continuity involves its own and the adjacent interfaces), and the
-// products skip their zeros.
+// serves any K at run time.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstring>
 #include <utility>
 #include <vector>
 
+#ifdef __AVX512F__
+#include <immintrin.h>
+#endif
+
 namespace hycoast::propagator {
 
 // y <- y - a x over n values (n fixed at compile time when N > 0): the one
-// kernel of the elimination, on rows that never overlap. Fixed lengths that
-// are multiples of 4 use explicit 4-wide vectors (GCC/Clang vector extension).
+// kernel of the elimination, on columns that never overlap.
 template <int N>
-inline void subtract_scaled(double* y, const double* x, double a, int n) {
-  if constexpr (N > 0 && N % 4 == 0) {
-    using Vector4 = double __attribute__((vector_size(32)));
-    for (int c = 0; c < N; c += 4) {
-      Vector4 yv, xv;
-      std::memcpy(&yv, y + c, sizeof yv);
-      std::memcpy(&xv, x + c, sizeof xv);
-      yv -= a * xv;
-      std::memcpy(y + c, &yv, sizeof yv);
-    }
-  } else if constexpr (N > 0) {
-    for (int c = 0; c < N; ++c) y[c] -= a * x[c];
-  } else {
-    for (int c = 0; c < n; ++c) y[c] -= a * x[c];
-  }
+inline void subtract_scaled(double* __restrict y, const double* __restrict x, double a, int n) {
+  const int count = N > 0 ? N : n;
+  for (int c = 0; c < count; ++c) y[c] -= a * x[c];
 }
 
 template <int Layers>
@@ -53,67 +51,59 @@ class BlockTridiagonal {
     upper_.assign(cells * block, 0.0);
     rhs_.assign(static_cast<std::size_t>(cells) * layers, 0.0);
     active_.assign(cells, 0);
-    pivot_.assign(layers, 0);
-    multiplier_.assign(static_cast<std::size_t>(layers) * layers, 0.0);
+    pivot_row_.assign(layers, 0);
+    multiplier_.assign(layers, 0.0);
+    inverse_pivot_.assign(layers, 0.0);
+    reordered_.assign(layers, 0.0);
   }
   int cells() const { return static_cast<int>(active_.size()); }
 
   // Row i: lower(i) x_{i-1} + diagonal(i) x_i + upper(i) x_{i+1} = rhs(i);
-  // block entry (r, c) at [r * K + c].
+  // block entry (r, c) at [c * K + r] (column by column).
   double* lower(int i) { return &lower_[i * block_size()]; }
   double* diagonal(int i) { return &diagonal_[i * block_size()]; }
   double* upper(int i) { return &upper_[i * block_size()]; }
   double* rhs(int i) { return &rhs_[static_cast<std::size_t>(i) * k()]; }
+  static int entry(int row, int column, int layers) { return column * layers + row; }
   // An inactive row is x_i = 0 (dry or breaking cell: no non-hydrostatic
   // pressure); its blocks are ignored and the neighbours' couplings to it vanish.
   void set_active(int i, bool active) { active_[i] = active ? 1 : 0; }
   bool active(int i) const { return active_[i] != 0; }
 
-  // Solves in place: on return rhs(i) holds x_i. Blocks are overwritten.
+  // Solves in place: on return rhs(i) holds x_i. Blocks are overwritten:
+  // upper(i) by X_i = D'_i^-1 U_i, rhs(i) first by y_i = D'_i^-1 (r_i - L_i y_{i-1}),
+  // with D'_i = D_i - L_i X_{i-1}; then x_i = y_i - X_i x_{i+1} backwards.
   void solve() {
     const int n = cells(), K = k();
     bool previous_active = false;
     for (int i = 0; i < n; ++i) {
       if (!active_[i]) {
-        for (int r = 0; r < K; ++r) rhs(i)[r] = 0.0;
+        std::fill(rhs(i), rhs(i) + K, 0.0);
         previous_active = false;
         continue;
       }
-      double* d = diagonal(i);
-      double* y = rhs(i);
-      if (previous_active) {
-        // D_i <- D_i - L_i X_{i-1}, r_i <- r_i - L_i y_{i-1}  (X = D'^-1 U, y = D'^-1 r)
-        const double* l = lower(i);
-        const double* x = upper(i - 1);
-        const double* y_previous = rhs(i - 1);
-        for (int r = 0; r < K; ++r) {
-          for (int m = 0; m < K; ++m) {
-            const double factor = l[r * K + m];
-            if (factor == 0.0) continue;
-            subtract_scaled<Layers>(d + r * K, x + m * K, factor, K);
-            y[r] -= factor * y_previous[m];
-          }
-        }
+      const bool next_active = i + 1 < n && active_[i + 1];
+      const double* coupling = previous_active ? lower(i) : nullptr;
+      const double* previous_x = previous_active ? upper(i - 1) : nullptr;
+      const double* previous_y = previous_active ? rhs(i - 1) : nullptr;
+      double* outgoing = next_active ? upper(i) : nullptr;
+#ifdef __AVX512F__
+      if constexpr (Layers == 8) {
+        eliminate_in_registers(diagonal(i), rhs(i), coupling, previous_x, previous_y, outgoing);
+        previous_active = true;
+        continue;
       }
-      if constexpr (Layers > 0) {
-        gauss_jordan(d, upper(i), y, i + 1 < n && active_[i + 1]);
-      } else {
-        factor_in_place(d);
-        solve_columns<1>(d, y, 1);
-        if (i + 1 < n && active_[i + 1]) solve_columns<Layers>(d, upper(i), K);
-      }
+#endif
+      eliminate(diagonal(i), rhs(i), coupling, previous_x, previous_y, outgoing);
       previous_active = true;
     }
     for (int i = n - 2; i >= 0; --i) {
       if (!active_[i] || !active_[i + 1]) continue;
+      // y_i <- y_i - X_i x_{i+1}, column by column of X_i.
       const double* x = upper(i);
       const double* next = rhs(i + 1);
       double* y = rhs(i);
-      for (int r = 0; r < K; ++r) {
-        double sum = 0.0;
-        for (int c = 0; c < K; ++c) sum += x[r * K + c] * next[c];
-        y[r] -= sum;
-      }
+      for (int c = 0; c < K; ++c) subtract_scaled<Layers>(y, x + c * K, next[c], K);
     }
   }
 
@@ -121,105 +111,124 @@ class BlockTridiagonal {
   int k() const { return Layers > 0 ? Layers : layers_; }
   std::size_t block_size() const { return static_cast<std::size_t>(k()) * k(); }
 
-  // Gauss-Jordan elimination with partial pivoting of the augmented rows
-  // [D | U | r] (fixed K): leaves [I | D^-1 U | D^-1 r]. Every row update of a
-  // pivot step is independent of the others, so the arithmetic pipelines,
-  // unlike the chained substitutions of LU solves with K right-hand sides.
-  void gauss_jordan(const double* d, double* u, double* r, bool with_upper) {
-    constexpr int K = Layers > 0 ? Layers : 1;
-    constexpr int W = ((2 * K + 1) + 3) / 4 * 4;  // row width, padded to whole vectors
-    alignas(32) double aug[K][W];
-    for (int row = 0; row < K; ++row) {
-      for (int c = 0; c < K; ++c) aug[row][c] = d[row * K + c];
-      for (int c = 0; c < K; ++c) aug[row][K + c] = with_upper ? u[row * K + c] : 0.0;
-      aug[row][2 * K] = r[row];
-      for (int c = 2 * K + 1; c < W; ++c) aug[row][c] = 0.0;
+  // The Schur complement and the elimination of one block row, on columns in
+  // memory (any K): d <- D - L X_{i-1} and y <- r - L y_{i-1} (when coupled),
+  // then Gauss-Jordan with partial pivoting on the columns of [d | outgoing | y].
+  // Pivot step `col`: p = the not yet used row with the largest |d(p, col)|;
+  // multipliers m_r = d(r, col) / d(p, col) for r != p (m_p = 0); every later
+  // column c of d, every column of outgoing and y lose m * (their entry in
+  // row p). Row p is the pivot of column col: once all columns are done,
+  // unknown col is row p of [outgoing | y] divided by d(p, col).
+  void eliminate(double* d, double* y, const double* coupling, const double* previous_x,
+                 const double* previous_y, double* outgoing) {
+    const int K = k();
+    if (coupling) {
+      // column c of D'  -= sum over m of (column m of L) X_{i-1}(m, c)
+      for (int c = 0; c < K; ++c) {
+        for (int m = 0; m < K; ++m) subtract_scaled<Layers>(d + c * K, coupling + m * K, previous_x[c * K + m], K);
+      }
+      for (int m = 0; m < K; ++m) subtract_scaled<Layers>(y, coupling + m * K, previous_y[m], K);
     }
+    double* multiplier = multiplier_.data();
+    std::vector<char> used(K, 0);
     for (int col = 0; col < K; ++col) {
-      int best = col;
-      for (int row = col + 1; row < K; ++row) {
-        if (std::abs(aug[row][col]) > std::abs(aug[best][col])) best = row;
+      const double* column = d + col * K;
+      int p = -1;
+      for (int r = 0; r < K; ++r) {
+        if (!used[r] && (p < 0 || std::abs(column[r]) > std::abs(column[p]))) p = r;
       }
-      if (best != col) {
-        for (int c = 0; c < W; ++c) std::swap(aug[col][c], aug[best][c]);
+      used[p] = 1;
+      pivot_row_[col] = p;
+      const double inverse = 1.0 / column[p];
+      inverse_pivot_[p] = inverse;
+      for (int r = 0; r < K; ++r) multiplier[r] = r == p ? 0.0 : column[r] * inverse;
+      for (int c = col + 1; c < K; ++c) subtract_scaled<Layers>(d + c * K, multiplier, d[c * K + p], K);
+      if (outgoing) {
+        for (int c = 0; c < K; ++c) subtract_scaled<Layers>(outgoing + c * K, multiplier, outgoing[c * K + p], K);
       }
-      const double inverse = 1.0 / aug[col][col];
-      for (int c = 0; c < W; ++c) aug[col][c] *= inverse;
-      for (int row = 0; row < K; ++row) {
-        if (row == col) continue;
-        const double factor = aug[row][col];
-        if (factor != 0.0) subtract_scaled<W>(aug[row], aug[col], factor, W);
-      }
+      subtract_scaled<Layers>(y, multiplier, y[p], K);
     }
-    for (int row = 0; row < K; ++row) {
-      if (with_upper) {
-        for (int c = 0; c < K; ++c) u[row * K + c] = aug[row][K + c];
-      }
-      r[row] = aug[row][2 * K];
+    auto read_out = [&](double* column) {
+      for (int j = 0; j < K; ++j) reordered_[j] = column[pivot_row_[j]] * inverse_pivot_[pivot_row_[j]];
+      std::copy(reordered_.begin(), reordered_.begin() + K, column);
+    };
+    if (outgoing) {
+      for (int c = 0; c < K; ++c) read_out(outgoing + c * K);
     }
+    read_out(y);
   }
 
-  // LU with partial pivoting of the K x K block a (Doolittle, in place; the
-  // row exchanges are kept in pivot_ and applied to the right-hand sides). The
-  // multipliers are kept aside while eliminating, so every row update runs over
-  // the full, fixed-length row (the pivot row is already zero left of its pivot).
-  void factor_in_place(double* a) {
-    const int K = k();
-    double* multiplier = multiplier_.data();
-    for (int col = 0; col < K; ++col) {
-      int best = col;
-      for (int r = col + 1; r < K; ++r) {
-        if (std::abs(a[r * K + col]) > std::abs(a[best * K + col])) best = r;
-      }
-      pivot_[col] = best;
-      if (best != col) {
-        for (int c = 0; c < K; ++c) {
-          std::swap(a[col * K + c], a[best * K + c]);
-          std::swap(multiplier[col * K + c], multiplier[best * K + c]);
-        }
-      }
-      const double inverse = 1.0 / a[col * K + col];
-      for (int r = col + 1; r < K; ++r) {
-        const double factor = a[r * K + col] * inverse;
-        multiplier[r * K + col] = factor;
-        if (factor != 0.0) subtract_scaled<Layers>(a + r * K, a + col * K, factor, K);
-      }
-    }
-    for (int r = 1; r < K; ++r) {
-      for (int c = 0; c < r; ++c) a[r * K + c] = multiplier[r * K + c];
-    }
+#ifdef __AVX512F__
+  // The same Schur complement and elimination for K = 8 with each column of
+  // D', X and y in one AVX-512 register (8 rows = 8 lanes): the 17 columns
+  // never leave the registers, and the pivot bookkeeping is lane masks.
+  // Lane `index[j]` of v into lane j. (The masked forms of the intrinsics
+  // here and below, all lanes on: GCC 12 warns on the undefined pass-through
+  // of the unmasked ones.)
+  static __m512d permute_lanes(__m512i index, __m512d v) { return _mm512_mask_permutexvar_pd(v, 0xFF, index, v); }
+  // The largest of the 8 lanes, in every lane.
+  static __m512d broadcast_max(__m512d v) {
+    v = _mm512_mask_max_pd(v, 0xFF, v, _mm512_mask_shuffle_f64x2(v, 0xFF, v, v, _MM_SHUFFLE(1, 0, 3, 2)));
+    v = _mm512_mask_max_pd(v, 0xFF, v, _mm512_mask_shuffle_f64x2(v, 0xFF, v, v, _MM_SHUFFLE(2, 3, 0, 1)));
+    return _mm512_mask_max_pd(v, 0xFF, v, _mm512_mask_permute_pd(v, 0xFF, v, 0x55));
   }
-  // b (K rows of `columns` values, row-major) <- A^-1 b with the factors of A
-  // (Columns > 0: that many, fixed at compile time).
-  template <int Columns>
-  void solve_columns(const double* a, double* b, int columns) const {
-    const int K = k();
-    for (int r = 0; r < K; ++r) {
-      if (pivot_[r] != r) {
-        for (int c = 0; c < columns; ++c) std::swap(b[r * columns + c], b[pivot_[r] * columns + c]);
+
+  static void eliminate_in_registers(const double* d_in, double* y_io, const double* coupling,
+                                     const double* previous_x, const double* previous_y, double* outgoing) {
+    __m512d d[8], x[8];
+    __m512d y = _mm512_loadu_pd(y_io);
+    for (int c = 0; c < 8; ++c) d[c] = _mm512_loadu_pd(d_in + c * 8);
+    if (coupling) {
+      __m512d l[8];
+      for (int m = 0; m < 8; ++m) l[m] = _mm512_loadu_pd(coupling + m * 8);
+      for (int c = 0; c < 8; ++c) {
+        for (int m = 0; m < 8; ++m) d[c] = _mm512_fnmadd_pd(l[m], _mm512_set1_pd(previous_x[c * 8 + m]), d[c]);
       }
+      for (int m = 0; m < 8; ++m) y = _mm512_fnmadd_pd(l[m], _mm512_set1_pd(previous_y[m]), y);
     }
-    for (int r = 1; r < K; ++r) {
-      for (int m = 0; m < r; ++m) {
-        const double factor = a[r * K + m];
-        if (factor != 0.0) subtract_scaled<Columns>(b + r * columns, b + m * columns, factor, columns);
+    for (int c = 0; c < 8; ++c) x[c] = outgoing ? _mm512_loadu_pd(outgoing + c * 8) : _mm512_setzero_pd();
+    __mmask8 unused = 0xFF;
+    __m512i pivot_rows = _mm512_setzero_si512();  // lane j: the pivot row of column j
+    __m512d inverse_pivots = _mm512_setzero_pd();  // lane p: 1 / pivot of row p
+    for (int col = 0; col < 8; ++col) {
+      // The unused row with the largest |d(r, col)| (the lowest row on a tie).
+      const __m512d size = _mm512_mask_mov_pd(_mm512_set1_pd(-1.0), unused, _mm512_abs_pd(d[col]));
+      __mmask8 at = _mm512_mask_cmp_pd_mask(unused, size, broadcast_max(size), _CMP_EQ_OQ);
+      if (at == 0) at = unused;  // NaN in the column: any row; the result is NaN
+      const int p = __builtin_ctz(at);
+      const __mmask8 row_p = static_cast<__mmask8>(1u << p);
+      unused = static_cast<__mmask8>(unused & ~row_p);
+      const __m512i lane_p = _mm512_set1_epi64(p);
+      const __m512d inverse = _mm512_div_pd(_mm512_set1_pd(1.0), permute_lanes(lane_p, d[col]));
+      pivot_rows = _mm512_mask_mov_epi64(pivot_rows, static_cast<__mmask8>(1u << col), lane_p);
+      inverse_pivots = _mm512_mask_mov_pd(inverse_pivots, row_p, inverse);
+      const __m512d multiplier = _mm512_maskz_mul_pd(static_cast<__mmask8>(~row_p), d[col], inverse);
+      for (int c = col + 1; c < 8; ++c) {
+        d[c] = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, d[c]), d[c]);
       }
-    }
-    for (int r = K - 1; r >= 0; --r) {
-      for (int m = r + 1; m < K; ++m) {
-        const double factor = a[r * K + m];
-        if (factor != 0.0) subtract_scaled<Columns>(b + r * columns, b + m * columns, factor, columns);
+      if (outgoing) {
+        for (int c = 0; c < 8; ++c) x[c] = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, x[c]), x[c]);
       }
-      const double inverse = 1.0 / a[r * K + r];
-      for (int c = 0; c < columns; ++c) b[r * columns + c] *= inverse;
+      y = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, y), y);
     }
+    // Unknown j = row pivot_rows[j] over its pivot.
+    auto read_out = [&](__m512d column) {
+      return permute_lanes(pivot_rows, _mm512_mul_pd(column, inverse_pivots));
+    };
+    if (outgoing) {
+      for (int c = 0; c < 8; ++c) _mm512_storeu_pd(outgoing + c * 8, read_out(x[c]));
+    }
+    _mm512_storeu_pd(y_io, read_out(y));
   }
+#endif
 
   int layers_ = 0;
   std::vector<double> lower_, diagonal_, upper_, rhs_;
   std::vector<char> active_;
-  std::vector<int> pivot_;
-  std::vector<double> multiplier_;
+  std::vector<int> pivot_row_;        // [column] the row that pivoted it
+  std::vector<double> multiplier_;    // [row] of the current pivot step
+  std::vector<double> inverse_pivot_; // [row] 1 / its pivot
+  std::vector<double> reordered_;     // [unknown] one column read out
 };
 
 }  // namespace hycoast::propagator
