@@ -10,9 +10,9 @@
 // Gauss-Jordan on columns: per pivot, the multipliers of all rows form one
 // vector and every column is updated by one vector operation, with no row
 // ever moved (the pivot rows are remembered and the solution read from them
-// at the end). For 8 layers on a processor with AVX-512 a column is one
-// register and the whole elimination of [D | U | r] (17 columns) runs in
-// registers; other layer counts run the same algorithm on columns in memory.
+// at the end). Up to 8 layers on a processor with AVX-512 a column is one
+// register and the whole elimination of [D | U | r] (2K + 1 columns) runs in
+// registers; otherwise the same algorithm runs on columns in memory.
 //
 // The layer count is a template parameter so that the common cases (1..8
 // layers) run fixed-size loops the compiler unrolls and vectorises; Layers = 0
@@ -52,6 +52,7 @@ class BlockTridiagonal {
     rhs_.assign(static_cast<std::size_t>(cells) * layers, 0.0);
     active_.assign(cells, 0);
     pivot_row_.assign(layers, 0);
+    used_.assign(layers, 0);
     multiplier_.assign(layers, 0.0);
     inverse_pivot_.assign(layers, 0.0);
     reordered_.assign(layers, 0.0);
@@ -88,7 +89,7 @@ class BlockTridiagonal {
       const double* previous_y = previous_active ? rhs(i - 1) : nullptr;
       double* outgoing = next_active ? upper(i) : nullptr;
 #ifdef __AVX512F__
-      if constexpr (Layers == 8) {
+      if constexpr (Layers > 0 && Layers <= 8) {
         eliminate_in_registers(diagonal(i), rhs(i), coupling, previous_x, previous_y, outgoing);
         previous_active = true;
         continue;
@@ -130,7 +131,8 @@ class BlockTridiagonal {
       for (int m = 0; m < K; ++m) subtract_scaled<Layers>(y, coupling + m * K, previous_y[m], K);
     }
     double* multiplier = multiplier_.data();
-    std::vector<char> used(K, 0);
+    char* used = used_.data();
+    std::fill(used_.begin(), used_.end(), 0);
     for (int col = 0; col < K; ++col) {
       const double* column = d + col * K;
       int p = -1;
@@ -159,9 +161,6 @@ class BlockTridiagonal {
   }
 
 #ifdef __AVX512F__
-  // The same Schur complement and elimination for K = 8 with each column of
-  // D', X and y in one AVX-512 register (8 rows = 8 lanes): the 17 columns
-  // never leave the registers, and the pivot bookkeeping is lane masks.
   // Lane `index[j]` of v into lane j. (The masked forms of the intrinsics
   // here and below, all lanes on: GCC 12 warns on the undefined pass-through
   // of the unmasked ones.)
@@ -173,24 +172,30 @@ class BlockTridiagonal {
     return _mm512_mask_max_pd(v, 0xFF, v, _mm512_mask_permute_pd(v, 0xFF, v, 0x55));
   }
 
+  // The same Schur complement and elimination for K <= 8 with each column of
+  // D', X and y in one AVX-512 register (row r in lane r, lanes K..7 zero and
+  // never pivots): the 2K + 1 columns never leave the registers, and the
+  // pivot bookkeeping is lane masks.
   static void eliminate_in_registers(const double* d_in, double* y_io, const double* coupling,
                                      const double* previous_x, const double* previous_y, double* outgoing) {
-    __m512d d[8], x[8];
-    __m512d y = _mm512_loadu_pd(y_io);
-    for (int c = 0; c < 8; ++c) d[c] = _mm512_loadu_pd(d_in + c * 8);
+    constexpr int K = Layers;
+    constexpr __mmask8 rows = static_cast<__mmask8>((1u << K) - 1u);
+    __m512d d[K], x[K];
+    __m512d y = _mm512_maskz_loadu_pd(rows, y_io);
+    for (int c = 0; c < K; ++c) d[c] = _mm512_maskz_loadu_pd(rows, d_in + c * K);
     if (coupling) {
-      __m512d l[8];
-      for (int m = 0; m < 8; ++m) l[m] = _mm512_loadu_pd(coupling + m * 8);
-      for (int c = 0; c < 8; ++c) {
-        for (int m = 0; m < 8; ++m) d[c] = _mm512_fnmadd_pd(l[m], _mm512_set1_pd(previous_x[c * 8 + m]), d[c]);
+      __m512d l[K];
+      for (int m = 0; m < K; ++m) l[m] = _mm512_maskz_loadu_pd(rows, coupling + m * K);
+      for (int c = 0; c < K; ++c) {
+        for (int m = 0; m < K; ++m) d[c] = _mm512_fnmadd_pd(l[m], _mm512_set1_pd(previous_x[c * K + m]), d[c]);
       }
-      for (int m = 0; m < 8; ++m) y = _mm512_fnmadd_pd(l[m], _mm512_set1_pd(previous_y[m]), y);
+      for (int m = 0; m < K; ++m) y = _mm512_fnmadd_pd(l[m], _mm512_set1_pd(previous_y[m]), y);
     }
-    for (int c = 0; c < 8; ++c) x[c] = outgoing ? _mm512_loadu_pd(outgoing + c * 8) : _mm512_setzero_pd();
-    __mmask8 unused = 0xFF;
+    for (int c = 0; c < K; ++c) x[c] = outgoing ? _mm512_maskz_loadu_pd(rows, outgoing + c * K) : _mm512_setzero_pd();
+    __mmask8 unused = rows;
     __m512i pivot_rows = _mm512_setzero_si512();  // lane j: the pivot row of column j
     __m512d inverse_pivots = _mm512_setzero_pd();  // lane p: 1 / pivot of row p
-    for (int col = 0; col < 8; ++col) {
+    for (int col = 0; col < K; ++col) {
       // The unused row with the largest |d(r, col)| (the lowest row on a tie).
       const __m512d size = _mm512_mask_mov_pd(_mm512_set1_pd(-1.0), unused, _mm512_abs_pd(d[col]));
       __mmask8 at = _mm512_mask_cmp_pd_mask(unused, size, broadcast_max(size), _CMP_EQ_OQ);
@@ -203,22 +208,20 @@ class BlockTridiagonal {
       pivot_rows = _mm512_mask_mov_epi64(pivot_rows, static_cast<__mmask8>(1u << col), lane_p);
       inverse_pivots = _mm512_mask_mov_pd(inverse_pivots, row_p, inverse);
       const __m512d multiplier = _mm512_maskz_mul_pd(static_cast<__mmask8>(~row_p), d[col], inverse);
-      for (int c = col + 1; c < 8; ++c) {
+      for (int c = col + 1; c < K; ++c) {
         d[c] = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, d[c]), d[c]);
       }
       if (outgoing) {
-        for (int c = 0; c < 8; ++c) x[c] = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, x[c]), x[c]);
+        for (int c = 0; c < K; ++c) x[c] = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, x[c]), x[c]);
       }
       y = _mm512_fnmadd_pd(multiplier, permute_lanes(lane_p, y), y);
     }
     // Unknown j = row pivot_rows[j] over its pivot.
-    auto read_out = [&](__m512d column) {
-      return permute_lanes(pivot_rows, _mm512_mul_pd(column, inverse_pivots));
-    };
+    auto read_out = [&](__m512d column) { return permute_lanes(pivot_rows, _mm512_mul_pd(column, inverse_pivots)); };
     if (outgoing) {
-      for (int c = 0; c < 8; ++c) _mm512_storeu_pd(outgoing + c * 8, read_out(x[c]));
+      for (int c = 0; c < K; ++c) _mm512_mask_storeu_pd(outgoing + c * K, rows, read_out(x[c]));
     }
-    _mm512_storeu_pd(y_io, read_out(y));
+    _mm512_mask_storeu_pd(y_io, rows, read_out(y));
   }
 #endif
 
@@ -226,6 +229,7 @@ class BlockTridiagonal {
   std::vector<double> lower_, diagonal_, upper_, rhs_;
   std::vector<char> active_;
   std::vector<int> pivot_row_;        // [column] the row that pivoted it
+  std::vector<char> used_;            // [row] already a pivot
   std::vector<double> multiplier_;    // [row] of the current pivot step
   std::vector<double> inverse_pivot_; // [row] 1 / its pivot
   std::vector<double> reordered_;     // [unknown] one column read out
