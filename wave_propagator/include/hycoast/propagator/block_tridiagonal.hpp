@@ -196,10 +196,14 @@ class BlockTridiagonal {
     __m512i pivot_rows = _mm512_setzero_si512();  // lane j: the pivot row of column j
     __m512d inverse_pivots = _mm512_setzero_pd();  // lane p: 1 / pivot of row p
     for (int col = 0; col < K; ++col) {
-      // The unused row with the largest |d(r, col)| (the lowest row on a tie).
-      const __m512d size = _mm512_mask_mov_pd(_mm512_set1_pd(-1.0), unused, _mm512_abs_pd(d[col]));
-      __mmask8 at = _mm512_mask_cmp_pd_mask(unused, size, broadcast_max(size), _CMP_EQ_OQ);
-      if (at == 0) at = unused;  // NaN in the column: any row; the result is NaN
+      // The unused row with the largest |d(r, col)| (the lowest row on a tie);
+      // the last column has one row left.
+      __mmask8 at = unused;
+      if (col + 1 < K) {
+        const __m512d size = _mm512_mask_mov_pd(_mm512_set1_pd(-1.0), unused, _mm512_abs_pd(d[col]));
+        at = _mm512_mask_cmp_pd_mask(unused, size, broadcast_max(size), _CMP_EQ_OQ);
+        if (at == 0) at = unused;  // NaN in the column: any row; the result is NaN
+      }
       const int p = __builtin_ctz(at);
       const __mmask8 row_p = static_cast<__mmask8>(1u << p);
       unused = static_cast<__mmask8>(unused & ~row_p);
