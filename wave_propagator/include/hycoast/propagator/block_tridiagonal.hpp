@@ -124,11 +124,19 @@ class BlockTridiagonal {
                  const double* previous_y, double* outgoing) {
     const int K = k();
     if (coupling) {
-      // column c of D'  -= sum over m of (column m of L) X_{i-1}(m, c)
-      for (int c = 0; c < K; ++c) {
-        for (int m = 0; m < K; ++m) subtract_scaled<Layers>(d + c * K, coupling + m * K, previous_x[c * K + m], K);
+      // column c of D' -= sum over m of (column m of L) X_{i-1}(m, c), over
+      // the rows where column m of L is not zero (the layer couplings are
+      // banded: a few rows about m, and the bed's columns 0 and 1).
+      for (int m = 0; m < K; ++m) {
+        const double* l = coupling + m * K;
+        int first = 0, last = K - 1;
+        while (first <= last && l[first] == 0.0) ++first;
+        while (last >= first && l[last] == 0.0) --last;
+        const int rows = last - first + 1;
+        if (rows <= 0) continue;
+        for (int c = 0; c < K; ++c) subtract_scaled<0>(d + c * K + first, l + first, previous_x[c * K + m], rows);
+        subtract_scaled<0>(y + first, l + first, previous_y[m], rows);
       }
-      for (int m = 0; m < K; ++m) subtract_scaled<Layers>(y, coupling + m * K, previous_y[m], K);
     }
     double* multiplier = multiplier_.data();
     char* used = used_.data();
