@@ -167,6 +167,16 @@ void report(const std::string& name, const Watch& w, long estimate, double estim
   ::testing::Test::RecordProperty("max_energy_growth", std::to_string(w.max_energy_growth));
 }
 
+// The invariants every watched run of a closed domain keeps: nothing
+// non-finite, no fluid past a solid's first layer, no particle lost, mass exact.
+void expect_finite_tight_and_closed(const Watch& w, const Solver& solver, int fluid, double mass0) {
+  EXPECT_EQ(w.non_finite, 0);
+  EXPECT_EQ(w.penetrations, 0);
+  EXPECT_EQ(solver.fluid_count(), fluid);
+  EXPECT_EQ(solver.removed_count(), 0);
+  EXPECT_DOUBLE_EQ(solver.fluid_mass(), mass0);
+}
+
 // Dam break against a low wall that the jet overtops: Lobovsky-like column
 // H = 0.3 m x 0.4 m at the left of a 1.2 m tank, an obstacle 0.06 m wide and
 // 0.08 m high at x = 0.70 m. The surge hits it at about 2 sqrt(gH) = 3.4 m/s,
@@ -220,11 +230,7 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) behind += p.x[i] > 0.76;
   std::cout << "fluid particles behind the obstacle at the end: " << behind << " of " << fluid << "\n";
 
-  EXPECT_EQ(w.non_finite, 0);
-  EXPECT_EQ(w.penetrations, 0);
-  EXPECT_EQ(solver.fluid_count(), fluid);
-  EXPECT_EQ(solver.removed_count(), 0);
-  EXPECT_DOUBLE_EQ(solver.fluid_mass(), mass0);
+  expect_finite_tight_and_closed(w, solver, fluid, mass0);
   EXPECT_GT(behind, fluid / 4) << "the jet overtops the obstacle";  // measured 516 of 1200
   // Weak compressibility. The mean flow's density error is (U/c0)^2 / 2, 2 %
   // at the front speed U = 2 sqrt(gH) (c0 = 10 sqrt(gH)); an impact adds a
@@ -317,11 +323,7 @@ ramp = 1.0
   for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) over_crest += p.x[i] > 1.6;
   std::cout << "fluid particles over the crest at the end: " << over_crest << " of " << fluid << "\n";
 
-  EXPECT_EQ(w.non_finite, 0);
-  EXPECT_EQ(w.penetrations, 0);
-  EXPECT_EQ(solver.fluid_count(), fluid);
-  EXPECT_EQ(solver.removed_count(), 0);
-  EXPECT_DOUBLE_EQ(solver.fluid_mass(), mass0);
+  expect_finite_tight_and_closed(w, solver, fluid, mass0);
   EXPECT_GT(over_crest, 0) << "the waves run up over the crest to the end wall";
   // Weak compressibility as in the dam break: the water hammer of the
   // fastest particle bounds the density excursions.
