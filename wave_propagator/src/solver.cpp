@@ -475,19 +475,20 @@ void Solver::project_pressure(double dt) {
     double* rhs = matrix.rhs(i);
     int row = 0;
     double constant = 0.0;
-    // weight * u_k at face `face` (i or i+1) into the current row (block
-    // entry (row, column) at column * K + row).
+    // Block entry (row, column), in the matrix's own layout.
+    auto at = [&](int column) { return BlockTridiagonal<Layers>::entry(row, column, K); };
+    // weight * u_k at face `face` (i or i+1) into the current row.
     auto add_velocity = [&](int face, int k, double weight) {
       constant += weight * u_[face * K + k];
       const double* a = &face_coupling_[(face * K + k) * 4];
       const int side = face - i;  // 0: left face (cells i-1, i), 1: right face (i, i+1)
-      double* left = slot[side] + row;
-      double* right = slot[side + 1] + row;
-      left[k * K] += weight * a[0];
-      right[k * K] += weight * a[2];
+      double* left = slot[side];
+      double* right = slot[side + 1];
+      left[at(k)] += weight * a[0];
+      right[at(k)] += weight * a[2];
       if (k + 1 < K) {
-        left[(k + 1) * K] += weight * a[1];
-        right[(k + 1) * K] += weight * a[3];
+        left[at(k + 1)] += weight * a[1];
+        right[at(k + 1)] += weight * a[3];
       }
     };
     const double* w_old = &w_[i * (K + 1)];
@@ -534,13 +535,13 @@ void Solver::project_pressure(double dt) {
         add_velocity(face, k, own);
         if (above != 0.0) add_velocity(face, k + 1, above);
       }
-      double* diagonal_row = slot[1] + k;  // entry m at m * K
+      double* diagonal = slot[1];
       if (k == 0) {
         constant += c_next;
-        for (int m = 0; m < K; ++m) diagonal_row[m * K] += v_next[m];
+        for (int m = 0; m < K; ++m) diagonal[at(m)] += v_next[m];
       } else {
         constant += c_next - c_now;
-        for (int m = 0; m < K; ++m) diagonal_row[m * K] += v_next[m] - v_now[m];
+        for (int m = 0; m < K; ++m) diagonal[at(m)] += v_next[m] - v_now[m];
       }
       rhs[k] = -constant;
       c_now = c_next;
