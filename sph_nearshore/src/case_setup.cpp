@@ -15,6 +15,7 @@
 #include "hycoast/sph/equation_of_state.hpp"
 #include "hycoast/sph/moving_boundary.hpp"
 #include "hycoast/sph/piston.hpp"
+#include "hycoast/sph/polygon.hpp"
 #include "hycoast/two_column_file.hpp"
 
 namespace hycoast::sph {
@@ -32,29 +33,6 @@ namespace {
 
 constexpr double kTiny = 1e-9;
 constexpr const char* kNoFluid = "the case defines no fluid particles ([[fluid]] blocks)";
-
-bool inside_polygon(const std::vector<std::array<double, 2>>& poly, double x, double z) {
-  bool inside = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const double xi = poly[i][0], zi = poly[i][1], xj = poly[j][0], zj = poly[j][1];
-    if (((zi > z) != (zj > z)) && (x < (xj - xi) * (z - zi) / (zj - zi) + xi)) inside = !inside;
-  }
-  return inside;
-}
-
-double distance_to_polygon(const std::vector<std::array<double, 2>>& poly, double x, double z) {
-  double best = std::numeric_limits<double>::infinity();
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const double ax = poly[j][0], az = poly[j][1], bx = poly[i][0], bz = poly[i][1];
-    const double ex = bx - ax, ez = bz - az;
-    const double len2 = ex * ex + ez * ez;
-    double s = len2 > 0 ? ((x - ax) * ex + (z - az) * ez) / len2 : 0.0;
-    s = std::clamp(s, 0.0, 1.0);
-    const double dx = x - (ax + s * ex), dz = z - (az + s * ez);
-    best = std::min(best, std::sqrt(dx * dx + dz * dz));
-  }
-  return best;
-}
 
 // Nearest point to (x, z) on segments s = (x0, z0, x1, z1).
 std::array<double, 2> nearest_on_segments(const std::vector<std::array<double, 4>>& segments, double x,

@@ -31,35 +31,13 @@
 #include <regex>
 #include <sstream>
 
+#include "hycoast/sph/polygon.hpp"
 #include "hycoast/sph/run.hpp"
 #include "sph_test_support.hpp"
 
 using namespace hycoast::sph;
 
 namespace {
-
-using Polygon = std::vector<std::array<double, 2>>;
-
-// Even-odd rule: is (x, z) strictly inside the polygon?
-bool inside(const Polygon& poly, double x, double z) {
-  bool in = false;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const double xi = poly[i][0], zi = poly[i][1], xj = poly[j][0], zj = poly[j][1];
-    if ((zi > z) != (zj > z) && x < (xj - xi) * (z - zi) / (zj - zi) + xi) in = !in;
-  }
-  return in;
-}
-
-// Distance from (x, z) to the polygon's edges.
-double distance_to_edges(const Polygon& poly, double x, double z) {
-  double best = 1e300;
-  for (std::size_t i = 0, j = poly.size() - 1; i < poly.size(); j = i++) {
-    const double ex = poly[i][0] - poly[j][0], ez = poly[i][1] - poly[j][1];
-    const double s = std::clamp(((x - poly[j][0]) * ex + (z - poly[j][1]) * ez) / (ex * ex + ez * ez), 0.0, 1.0);
-    best = std::min(best, std::hypot(x - poly[j][0] - s * ex, z - poly[j][1] - s * ez));
-  }
-  return best;
-}
 
 // The solids of a scene, for the penetration count: the tank walls' faces,
 // the bed, structure polygons and moving paddles (face = their particles'
@@ -134,7 +112,7 @@ Watch run_watched(Solver& solver, const Solids& solids, double end, double relea
       // How deep the centre lies inside a solid (vertically below the bed).
       double depth = std::max({solids.wall_left - x, x - solids.wall_right, solids.bed->at(x) - z});
       for (const Polygon& poly : solids.structures)
-        if (inside(poly, x, z)) depth = std::max(depth, distance_to_edges(poly, x, z));
+        if (inside_polygon(poly, x, z)) depth = std::max(depth, distance_to_polygon(poly, x, z));
       for (double face : paddle_face) depth = std::max(depth, face - x);
       w.max_depth = std::max(w.max_depth, depth);
       if (depth > half_dp) ++w.penetrations;
