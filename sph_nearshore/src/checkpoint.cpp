@@ -83,6 +83,7 @@ void write_checkpoint(const std::string& path, const Checkpoint& c) {
   file.put_double(G, "time", c.counters.time);
   file.put_int64(G, "steps", c.counters.steps);
   file.put_int64(G, "removed", c.counters.removed);
+  file.put_int64(G, "removed_for_density", c.counters.removed_density_limit);
   file.put_double(G, "interactions", c.counters.interactions);
   file.put_double(G, "last_time_step", c.counters.last_time_step);
 
@@ -149,6 +150,9 @@ Checkpoint read_checkpoint(const std::string& path) {
   c.counters.time = file.number(G, "time");
   c.counters.steps = count(file, "steps");
   c.counters.removed = count(file, "removed");
+  // Absent in checkpoints written before the loss reasons were counted.
+  if (file.has_attribute(G, "removed_for_density"))
+    c.counters.removed_density_limit = count(file, "removed_for_density");
   c.counters.interactions = file.number(G, "interactions");
   c.counters.last_time_step = file.number(G, "last_time_step");
 

@@ -120,7 +120,7 @@ struct StepReductions {
   unsigned long long max_density;
   unsigned long long max_viscous_rate;
   unsigned long long pairs;
-  unsigned int lost;
+  unsigned int non_finite, left_domain, density_limit;  // lost fluid, by LossReason
 };
 
 // ---------------------------------------------------------------------------
@@ -132,9 +132,12 @@ __global__ void count_lost_kernel(LossCriteria criteria, int boundary_count, int
                                   StepReductions* out) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i >= count) return;
-  const bool lost = i >= boundary_count && criteria.lost(x[i], z[i], vx[i], vz[i], density[i]);
-  keep[i] = lost ? 0 : 1;
-  if (lost) atomicAdd(&out->lost, 1u);
+  const LossReason reason =
+      i >= boundary_count ? criteria.reason(x[i], z[i], vx[i], vz[i], density[i]) : LossReason::kKept;
+  keep[i] = reason == LossReason::kKept ? 1 : 0;
+  if (reason == LossReason::kNonFinite) atomicAdd(&out->non_finite, 1u);
+  if (reason == LossReason::kLeftDomain) atomicAdd(&out->left_domain, 1u);
+  if (reason == LossReason::kDensityLimit) atomicAdd(&out->density_limit, 1u);
 }
 
 __global__ void cell_of_kernel(CellGridView grid, int count, const position_t* x, const position_t* z,
@@ -321,7 +324,7 @@ class CudaStepper final : public DeviceStepper {
   }
 
   // Stable compaction of the fluid that left the domain (as Solver::remove_lost_fluid).
-  int remove_lost_fluid() override {
+  LostFluid remove_lost_fluid() override {
     const int n = count_;
     check(cudaMemsetAsync(reductions_device_.data(), 0, sizeof(StepReductions)), "memset");
     count_lost_kernel<<<blocks_for(n), kBlock>>>(loss_, boundary_count_, n, state_.x.data(), state_.z.data(),
@@ -331,15 +334,17 @@ class CudaStepper final : public DeviceStepper {
     check(cudaMemcpy(reductions_host_, reductions_device_.data(), sizeof(StepReductions),
                      cudaMemcpyDeviceToHost),
           "lost count");
-    const int lost = static_cast<int>(reductions_host_->lost);
-    if (lost == 0) return 0;
+    const LostFluid lost{static_cast<int>(reductions_host_->non_finite),
+                         static_cast<int>(reductions_host_->left_domain),
+                         static_cast<int>(reductions_host_->density_limit)};
+    if (lost.total() == 0) return lost;
     compact(state_.x.data(), saved_.x.data(), n);
     compact(state_.z.data(), saved_.z.data(), n);
     compact(state_.vx.data(), saved_.vx.data(), n);
     compact(state_.vz.data(), saved_.vz.data(), n);
     compact(state_.density.data(), saved_.density.data(), n);
     state_.swap(saved_);
-    count_ = n - lost;
+    count_ = n - lost.total();
     return lost;
   }
 

@@ -209,11 +209,18 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
   if (!restarted) output_due();  // a checkpoint holds the outputs of its own time
   const std::string checkpoint_path = options.output_directory + "/checkpoint.nc";
   bool checkpointed = false;
+  bool density_loss_told = false;
   while (solver.time() < duration * (1 - 1e-12)) {
     double next = duration;
     if (gauge_files) next = std::min(next, gauge_index * gauge_dt);
     if (snapshots) next = std::min(next, snap_index * snap_dt);
     solver.step(std::max(next - solver.time(), 1e-12));
+    if (!density_loss_told && solver.removed_for_density_count() > 0) {
+      density_loss_told = true;  // once: the summary gives the total
+      std::cerr << "sph_nearshore: warning: at t = " << solver.time() << " s fluid began to be removed for a "
+                << "density outside 0.7-1.3 rho0 (DualSPHysics' RhopOut): the flow is more violent than "
+                << "coefsound allows, and water is lost\n";
+    }
     output_due();
     progress.update(solver.time());
     if (checkpointing && solver.time() < duration * (1 - 1e-12) && limit_reached()) {
@@ -253,6 +260,7 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
   summary.fluid = solver.fluid_count();
   summary.boundary = solver.boundary_count();
   summary.removed = solver.removed_count();
+  summary.removed_for_density = solver.removed_for_density_count();
   summary.checkpointed = checkpointed;
   if (checkpointed) summary.checkpoint_path = checkpoint_path;
   std::string bodies;
@@ -274,8 +282,11 @@ RunSummary run_case(CaseSetup setup, const RunOptions& options) {
   line << steps_here / std::max(summary.wall_time, 1e-9) << " steps/s, "
        << interactions_here / std::max(summary.wall_time, 1e-9) << " particle interactions/s, "
        << solver.backend_description() << "); particles: " << summary.fluid << " fluid ("
-       << summary.removed << " removed"
-       << (summary.removed > 0 ? ": left the domain, non-finite or density outside 0.7-1.3 rho0" : "") << "), "
+       << summary.removed << " removed";
+  if (summary.removed > 0)
+    line << ": " << summary.removed - summary.removed_for_density << " left the domain, "
+         << summary.removed_for_density << " density outside 0.7-1.3 rho0";
+  line << "), "
        << summary.boundary << " boundary ("
        << summary.moving_boundary << " moving); " << physics_text << bodies;
   if (!setup.fluid_rows.empty()) line << "; " << setup.fluid_rows;

@@ -232,23 +232,29 @@ void Solver::update_bodies(double t) {
   }
 }
 
-// Fluid particles that left the domain box, turned non-finite or reached an
+// Fluid particles that turned non-finite, left the domain box or reached an
 // unphysical density (outside 0.7..1.3 rho0, DualSPHysics' RhopOut limits)
-// are removed, in order, and counted.
-int Solver::remove_lost_fluid() {
+// are removed, in order, and counted by reason.
+LostFluid Solver::remove_lost_fluid() {
   const int n = particle_count();
   const int nb = boundary_count();
   const double rho0 = scene_.physics.reference_density;
   const Scene& s = scene_;
   const LossCriteria criteria{s.x_min, s.x_max, s.z_min, s.z_max, rho0};
-  auto lost = [&](int i) { return criteria.lost(p_.x[i], p_.z[i], p_.vx[i], p_.vz[i], p_.density[i]); };
-  int any = 0;
-#pragma omp parallel for schedule(static) reduction(+ : any)
-  for (int i = nb; i < n; ++i) any += lost(i) ? 1 : 0;
-  if (any == 0) return 0;
+  auto reason = [&](int i) { return criteria.reason(p_.x[i], p_.z[i], p_.vx[i], p_.vz[i], p_.density[i]); };
+  int non_finite = 0, left_domain = 0, density_limit = 0;
+#pragma omp parallel for schedule(static) reduction(+ : non_finite, left_domain, density_limit)
+  for (int i = nb; i < n; ++i) {
+    const LossReason r = reason(i);
+    non_finite += r == LossReason::kNonFinite ? 1 : 0;
+    left_domain += r == LossReason::kLeftDomain ? 1 : 0;
+    density_limit += r == LossReason::kDensityLimit ? 1 : 0;
+  }
+  const LostFluid lost{non_finite, left_domain, density_limit};
+  if (lost.total() == 0) return lost;
   int w = nb;
   for (int i = nb; i < n; ++i) {
-    if (lost(i)) continue;
+    if (reason(i) != LossReason::kKept) continue;
     p_.x[w] = p_.x[i];
     p_.z[w] = p_.z[i];
     p_.vx[w] = p_.vx[i];
@@ -256,7 +262,7 @@ int Solver::remove_lost_fluid() {
     p_.density[w] = p_.density[i];
     ++w;
   }
-  return n - w;
+  return lost;
 }
 
 // Fluid particles are renumbered in cell order so that neighbours are near in
@@ -329,14 +335,19 @@ void Solver::bodies_moved(const ParticleArrays&) {}
 // only the stages differ (this class's OpenMP loops, or the CUDA kernels).
 void Solver::step(double max_dt) {
   StepStages& stages = device_ ? static_cast<StepStages&>(*device_) : *this;
-  const int lost = stages.remove_lost_fluid();
-  if (lost > 0) {
-    counters_.removed += lost;
-    p_.resize(p_.size() - lost);  // the compacted state on the CPU, the mirror of the device's
+  const LostFluid lost = stages.remove_lost_fluid();
+  if (lost.non_finite > 0)
+    throw NumericalError(std::to_string(lost.non_finite) + " fluid particle(s) became non-finite (NaN or inf) at t = " +
+                         std::to_string(counters_.time) + " s: the run diverged (a smaller cfl, a larger coefsound " +
+                         "or viscosity may hold it)");
+  if (lost.total() > 0) {
+    counters_.removed += lost.total();
+    counters_.removed_density_limit += lost.density_limit;
+    p_.resize(p_.size() - lost.total());  // the compacted state on the CPU, the mirror of the device's
     fresh_ = false;
     if (fluid_count() == 0)
-      throw NumericalError("every fluid particle was removed (left the domain, became non-finite or left the "
-                           "density range 0.7-1.3 rho0, backend_rules.hpp) at t = " +
+      throw NumericalError("every fluid particle was removed (left the domain or left the density range "
+                           "0.7-1.3 rho0, backend_rules.hpp) at t = " +
                            std::to_string(counters_.time) + " s");
   }
   const int interval = std::max(1, scene_.physics.reorder_interval);

@@ -324,7 +324,8 @@ INSTANTIATE_TEST_SUITE_P(Boundaries, SphPistonBreaking, ::testing::Values("dbc",
 // bed density, (1 + 7)^(1/7) = 1.35 rho0, is past the loss limit 1.3 at
 // t = 0), particles are lost to the density limits until none is left at
 // t = 4.19 s. The command must exit 3 with a message naming the time and
-// the cause, print no summary, and leave no partial output: no gauge file
+// the cause (and have warned when the density limits began to remove water),
+// print no summary, and leave no partial output: no gauge file
 // (its record is incomplete), no temporary file, the snapshots written before
 // the failure whole.
 TEST(SphDiverging, StopsWithStatusThreeAndNoPartialOutput) {
@@ -357,8 +358,12 @@ TEST(SphDiverging, StopsWithStatusThreeAndNoPartialOutput) {
   std::cout << "stderr: " << err;
   EXPECT_NE(err.find("numerical failure"), std::string::npos) << err;
   EXPECT_NE(err.find("every fluid particle"), std::string::npos) << err;
+  // The water lost to the density limits was told when it began, not only at the end.
+  EXPECT_NE(err.find("warning: at t = "), std::string::npos) << err;
+  EXPECT_NE(err.find("removed for a density outside 0.7-1.3 rho0"), std::string::npos) << err;
   std::smatch m;
-  ASSERT_TRUE(std::regex_search(err, m, std::regex("at t = ([0-9.]+) s"))) << err;
+  const std::string failure = err.substr(std::min(err.find("numerical failure"), err.size()));
+  ASSERT_TRUE(std::regex_search(failure, m, std::regex("at t = ([0-9.]+) s"))) << err;
   const double failed_at = std::stod(m[1]);
   EXPECT_GT(failed_at, 0.0);
   EXPECT_LT(failed_at, 5.0);

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <random>
 
 #include "hycoast/input_error.hpp"
@@ -297,12 +298,56 @@ z_max = 0.3
   const int initial = solver.fluid_count();
   while (solver.time() < 1.0) solver.step();
   EXPECT_GT(solver.removed_count(), 0);
+  EXPECT_EQ(solver.removed_for_density_count(), 0);  // they all left through the open end
   EXPECT_EQ(solver.fluid_count() + solver.removed_count(), initial);
   EXPECT_DOUBLE_EQ(solver.fluid_mass(), solver.particle_mass() * (initial - solver.removed_count()));
   const auto& p = solver.particles();
   for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) {
     ASSERT_TRUE(std::isfinite(p.x[i]) && std::isfinite(p.z[i]) && std::isfinite(p.vx[i]));
     ASSERT_TRUE(p.x[i] >= solver.scene().x_min && p.x[i] <= solver.scene().x_max);
+  }
+}
+
+TEST(SphSolver, LossReasonsInTheirOrder) {
+  const LossCriteria criteria{0.0, 1.0, 0.0, 1.0, 1000.0};
+  const real nan = std::numeric_limits<real>::quiet_NaN();
+  EXPECT_EQ(criteria.reason(0.5, 0.5, 0, 0, 1000), LossReason::kKept);
+  EXPECT_EQ(criteria.reason(0.5, 0.5, 0, 0, 1299), LossReason::kKept);
+  EXPECT_EQ(criteria.reason(0.5, 0.5, 0, 0, 1301), LossReason::kDensityLimit);
+  EXPECT_EQ(criteria.reason(0.5, 0.5, 0, 0, 699), LossReason::kDensityLimit);
+  EXPECT_EQ(criteria.reason(1.5, 0.5, 0, 0, 1000), LossReason::kLeftDomain);
+  EXPECT_EQ(criteria.reason(1.5, 0.5, 0, 0, 2000), LossReason::kLeftDomain);  // the box first
+  EXPECT_EQ(criteria.reason(0.5, 0.5, nan, 0, 1000), LossReason::kNonFinite);
+  EXPECT_EQ(criteria.reason(0.5, 0.5, 0, 0, nan), LossReason::kNonFinite);
+  EXPECT_EQ(criteria.reason(nan, 0.5, 0, 0, 1000), LossReason::kNonFinite);  // not "left the domain"
+}
+
+TEST(SphSolver, NonFiniteFluidStopsTheRunAsANumericalFailure) {
+  // A NaN is never water that may be dropped: the step that finds one throws
+  // NumericalError (exit status 3) naming the time, instead of removing it.
+  CaseSetup setup = sph_test::setup_from_text(R"(
+[simulation]
+dp = 0.02
+duration = 1.0
+[domain]
+x_min = 0.0
+x_max = 0.6
+wall_top = 0.4
+[seabed]
+z = 0.0
+[[fluid]]
+x_max = 0.3
+z_max = 0.2
+)");
+  Scene& scene = setup.scene;
+  scene.particles.vx[scene.boundary_count + 5] = std::numeric_limits<real>::quiet_NaN();
+  Solver solver(std::move(setup.scene));
+  try {
+    solver.step();
+    FAIL() << "a NaN velocity was accepted";
+  } catch (const hycoast::NumericalError& e) {
+    EXPECT_NE(std::string(e.what()).find("1 fluid particle(s) became non-finite"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("at t = 0"), std::string::npos) << e.what();
   }
 }
 

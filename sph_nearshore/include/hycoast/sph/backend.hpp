@@ -14,6 +14,8 @@
 #include <memory>
 #include <string>
 
+#include "hycoast/sph/backend_rules.hpp"
+
 namespace hycoast::sph {
 
 struct Scene;
@@ -51,8 +53,8 @@ class StepStages {
  public:
   virtual ~StepStages() = default;
   // Removes the fluid particles that LossCriteria (backend_rules.hpp) calls
-  // lost, the others keeping their order; returns how many were removed.
-  virtual int remove_lost_fluid() = 0;
+  // lost, the others keeping their order; returns how many were removed, by reason.
+  virtual LostFluid remove_lost_fluid() = 0;
   // Renumbers the fluid in cell order; boundary particles keep their places.
   virtual void reorder_fluid() = 0;
   // Cell list, [mDBC] boundary densities and pressures of the current

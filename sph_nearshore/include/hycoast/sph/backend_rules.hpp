@@ -10,17 +10,36 @@
 
 namespace hycoast::sph {
 
-// A fluid particle is lost when it left the domain box, its velocity is not
-// finite, or its density left 0.7..1.3 rho0 (DualSPHysics' RhopOut limits).
+// Why a fluid particle is lost (LossCriteria::reason), in the order tested.
+enum class LossReason : unsigned char {
+  kKept = 0,
+  kNonFinite,     // a position, velocity or density is not finite: the run diverged
+  kLeftDomain,    // outside the domain box (an open side, overtopping out of the scene)
+  kDensityLimit,  // density outside 0.7..1.3 rho0 (DualSPHysics' RhopOut limits)
+};
+
+// The fluid particles lost in one step, by reason.
+struct LostFluid {
+  int non_finite = 0, left_domain = 0, density_limit = 0;
+  int total() const { return non_finite + left_domain + density_limit; }
+};
+
+// A fluid particle is lost when a value is not finite, it left the domain
+// box, or its density left 0.7..1.3 rho0 (DualSPHysics' RhopOut limits). A
+// non-finite value is a numerical failure (Solver::step stops the run); the
+// others are removed and counted, as DualSPHysics does.
 struct LossCriteria {
   double x_min = 0, x_max = 0, z_min = 0, z_max = 0;
   double reference_density = 1000;
 
-  HOST_DEVICE bool lost(position_t x, position_t z, real vx, real vz, real density) const {
+  HOST_DEVICE LossReason reason(position_t x, position_t z, real vx, real vz, real density) const {
     const double rho = density;
-    return !(x >= x_min && x <= x_max && z >= z_min && z <= z_max && std::isfinite(double(vx)) &&
-             std::isfinite(double(vz)) && rho >= 0.7 * reference_density &&
-             rho <= 1.3 * reference_density);
+    if (!(std::isfinite(double(x)) && std::isfinite(double(z)) && std::isfinite(double(vx)) &&
+          std::isfinite(double(vz)) && std::isfinite(rho)))
+      return LossReason::kNonFinite;
+    if (!(x >= x_min && x <= x_max && z >= z_min && z <= z_max)) return LossReason::kLeftDomain;
+    if (!(rho >= 0.7 * reference_density && rho <= 1.3 * reference_density)) return LossReason::kDensityLimit;
+    return LossReason::kKept;
   }
 };
 

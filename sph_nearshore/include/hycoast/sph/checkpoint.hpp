@@ -7,7 +7,8 @@
 // The file is NetCDF-4, self-describing:
 //   global attributes: title "hycoast sph_nearshore checkpoint", source,
 //     history, case_file, case_sha256, particle_spacing (m), boundary_count,
-//     time (s), steps, removed, interactions, last_time_step (s);
+//     time (s), steps, removed, removed_for_density (of removed: the density
+//     limits), interactions, last_time_step (s);
 //   dimension particle: x, z (m), velocity_x, velocity_z (m s-1), density
 //     (kg m-3), in the solver's order at the checkpoint (boundary particles
 //     first, grouped by body; the fluid in its last reorder);

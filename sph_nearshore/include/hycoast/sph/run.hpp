@@ -32,6 +32,7 @@ struct RunSummary {
   double interactions = 0;  // pairs inside the support, all passes
   int fluid = 0, boundary = 0, moving_boundary = 0;
   std::int64_t removed = 0;
+  std::int64_t removed_for_density = 0;  // of `removed`, for a density outside 0.7-1.3 rho0
   // Stopped at a limit of RunOptions: the checkpoint is written, the gauge
   // files are not (their record so far is in the checkpoint).
   bool checkpointed = false;

@@ -56,7 +56,7 @@ struct Scene {
   // boundary particle b across the boundary interface (size boundary_count).
   std::vector<double> ghost_dx, ghost_dz;
   std::vector<DampingZone> damping;
-  // Domain box: fluid particles leaving it (or turning non-finite) are removed.
+  // Domain box: fluid particles leaving it are removed (LossCriteria).
   double x_min = 0, x_max = 0, z_min = 0, z_max = 0;
   double sound_speed = 0;  // c0, m s-1
 };
@@ -93,6 +93,7 @@ struct SolverCounters {
   double time = 0;            // s
   std::int64_t steps = 0;
   std::int64_t removed = 0;   // fluid particles removed so far
+  std::int64_t removed_density_limit = 0;  // of which for a density outside 0.7-1.3 rho0
   double interactions = 0;    // pairs inside the support, all passes so far
   double last_time_step = 0;  // s
 };
@@ -133,6 +134,7 @@ class Solver : private StepStages {
   int boundary_count() const { return scene_.boundary_count; }
   int fluid_count() const { return particle_count() - boundary_count(); }
   std::int64_t removed_count() const { return counters_.removed; }
+  std::int64_t removed_for_density_count() const { return counters_.removed_density_limit; }
   // Pairs inside the kernel support summed over all interaction passes.
   double interactions() const { return counters_.interactions; }
 
@@ -166,7 +168,7 @@ class Solver : private StepStages {
 
   // The stages of the step on the CPU (StepStages, backend.hpp). Lost fluid is
   // compacted in place; step() then shrinks the arrays.
-  int remove_lost_fluid() override;
+  LostFluid remove_lost_fluid() override;
   void reorder_fluid() override;
   StageReductions interact(bool with_maxima) override;  // derivatives into ax_, az_, drho_
   void predict(double dt) override;
