@@ -8,10 +8,12 @@
 //   = cell list (stable radix sort by cell, cell starts by histogram + scan),
 //   [mDBC], pressure, interaction, reduction of the pair count and of the
 //   Monaghan & Kos maxima; predictor; corrector; upload of moving bodies;
-//   damping.
+//   damping; and the gauges' kernel sums at their points.
 // The host sees three small transfers per step: the count of lost fluid and
 // the two stages' reductions; moving bodies upload their particles' positions
-// and velocities (evaluated on the host by their PrescribedMotion).
+// and velocities (evaluated on the host by their PrescribedMotion); a gauge
+// sample downloads only the kernel sums at the gauge points. The whole state
+// travels only for snapshots, energy and checkpoints.
 //
 // Same results as the CPU: the neighbour walk visits particles in the same
 // order (the radix sort is stable, as the CPU's counting sort), every
@@ -34,6 +36,7 @@
 #include "hycoast/sph/backend.hpp"
 #include "hycoast/sph/backend_rules.hpp"
 #include "hycoast/sph/interaction_setup.hpp"
+#include "hycoast/sph/interpolation.hpp"
 #include "hycoast/sph/modified_dbc.hpp"
 #include "hycoast/sph/solver.hpp"
 #include "hycoast/sph/symplectic.hpp"
@@ -176,6 +179,13 @@ __global__ void modified_dbc_kernel(Kernel kernel, ParticleView p, CellGridView 
 __global__ void pressure_kernel(TaitEquationOfState eos, int count, const real* density, real* pressure) {
   const int i = blockIdx.x * blockDim.x + threadIdx.x;
   if (i < count) pressure[i] = eos.pressure(density[i]);
+}
+
+template <class Kernel>
+__global__ void sample_fluid_kernel(Kernel kernel, ParticleView p, CellGridView grid, int count,
+                                    const position_t* x, const position_t* z, PointSums* sums) {
+  const int i = blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < count) sums[i] = interpolate_fluid(kernel, p, grid, x[i], z[i]);
 }
 
 template <class In>
@@ -362,26 +372,12 @@ class CudaStepper final : public DeviceStepper {
     state_.swap(saved_);
   }
 
-  // Cell list, mDBC boundary densities and pressures of the current positions,
-  // the derivatives, then the reductions (as Solver::refresh + Solver::interact).
+  // The derivatives of the current positions, then the reductions (as Solver::interact).
   StageReductions interact(bool with_maxima) override {
-    build_cells();
-    const int n = count_;
+    refresh();
     const ParticleView p = particle_view();
     const CellGridView g = grid_view();
-    if (physics_.boundary == BoundaryType::kModifiedDynamic && boundary_count_ > 0) {
-      const ModifiedDbcWall wall = ModifiedDbcWall::make(physics_, sound_speed_);
-      with_kernel(physics_, smoothing_length_, [&](const auto& kernel) {
-        modified_dbc_kernel<<<blocks_for(boundary_count_), kBlock>>>(kernel, p, g, ghost_dx_.data(),
-                                                                      ghost_dz_.data(), wall,
-                                                                      state_.density.data());
-      });
-      check(cudaGetLastError(), "mDBC");
-    }
-    pressure_kernel<<<blocks_for(n), kBlock>>>(
-        TaitEquationOfState::make(real(physics_.reference_density), real(sound_speed_)), n,
-        state_.density.data(), pressure_.data());
-    check(cudaGetLastError(), "pressure");
+    const int n = count_;
     const DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
     with_interaction(physics_, smoothing_length_, sound_speed_, [&](const auto& interaction) {
       interaction_kernel<<<blocks_for(n), kBlock>>>(interaction, p, g, d);
@@ -390,6 +386,24 @@ class CudaStepper final : public DeviceStepper {
     const StepReductions r = reduce(with_maxima);
     return {double(r.pairs), as_double(r.max_acceleration2), as_double(r.max_density),
             as_double(r.max_viscous_rate)};
+  }
+
+  void sample_fluid(const position_t* x, const position_t* z, int count, PointSums* sums) override {
+    if (count == 0) return;
+    refresh();
+    sample_x_.resize(count);
+    sample_z_.resize(count);
+    sample_sums_.resize(count);
+    upload(sample_x_.data(), x, count);
+    upload(sample_z_.data(), z, count);
+    const ParticleView p = particle_view();
+    const CellGridView g = grid_view();
+    with_kernel(physics_, smoothing_length_, [&](const auto& kernel) {
+      sample_fluid_kernel<<<blocks_for(count), kBlock>>>(kernel, p, g, count, sample_x_.data(), sample_z_.data(),
+                                                         sample_sums_.data());
+    });
+    check(cudaGetLastError(), "gauge sums");
+    hycoast::sph::download(sums, sample_sums_.data(), count);
   }
 
   void predict(double dt) override {
@@ -498,6 +512,27 @@ class CudaStepper final : public DeviceStepper {
           "select");
   }
 
+  // Cell list, mDBC boundary densities and pressures of the current positions
+  // (as Solver::refresh).
+  void refresh() {
+    build_cells();
+    const ParticleView p = particle_view();
+    const CellGridView g = grid_view();
+    if (physics_.boundary == BoundaryType::kModifiedDynamic && boundary_count_ > 0) {
+      const ModifiedDbcWall wall = ModifiedDbcWall::make(physics_, sound_speed_);
+      with_kernel(physics_, smoothing_length_, [&](const auto& kernel) {
+        modified_dbc_kernel<<<blocks_for(boundary_count_), kBlock>>>(kernel, p, g, ghost_dx_.data(),
+                                                                      ghost_dz_.data(), wall,
+                                                                      state_.density.data());
+      });
+      check(cudaGetLastError(), "mDBC");
+    }
+    pressure_kernel<<<blocks_for(count_), kBlock>>>(
+        TaitEquationOfState::make(real(physics_.reference_density), real(sound_speed_)), count_,
+        state_.density.data(), pressure_.data());
+    check(cudaGetLastError(), "pressure");
+  }
+
   // The cell list of the current positions (as CellList::build: stable in
   // particle order within a cell).
   void build_cells() {
@@ -538,6 +573,8 @@ class CudaStepper final : public DeviceStepper {
   DeviceArray<int> neighbours_, keep_, cell_, cell_sorted_, index_, sorted_, fluid_order_, cell_start_,
       cell_histogram_, selected_;
   DeviceArray<double> ghost_dx_, ghost_dz_;
+  DeviceArray<position_t> sample_x_, sample_z_;  // gauge points (sample_fluid)
+  DeviceArray<PointSums> sample_sums_;
   DeviceArray<DampingZone> zones_;
   DeviceArray<unsigned char> temporary_;
   DeviceArray<StepReductions> reductions_device_;

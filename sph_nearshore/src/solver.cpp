@@ -153,7 +153,11 @@ void Solver::sample_fluid(const std::vector<position_t>& x, const std::vector<po
                           std::vector<PointSums>& sums) {
   const int count = static_cast<int>(x.size());
   sums.resize(count);
-  refresh();  // on the cuda backend: the state comes to the host mirror first
+  if (device_) {
+    device_->sample_fluid(x.data(), z.data(), count, sums.data());
+    return;
+  }
+  refresh();
   const ParticleView view = particle_view();
   const CellGridView grid = cells_.view();
   with_kernel(scene_.physics, smoothing_length_, [&](const auto& kernel) {

@@ -14,11 +14,14 @@
 #include <memory>
 #include <string>
 
+#include "hycoast/sph/precision.hpp"
+
 namespace hycoast::sph {
 
 struct Scene;
 struct ParticleArrays;
 struct CellGridView;
+struct PointSums;
 
 enum class ComputeBackend { kCpu, kCuda };
 
@@ -75,6 +78,10 @@ class DeviceStepper : public StepStages {
   // Copies positions, velocities, densities and pressures to `host` (already
   // sized to the current particle count).
   virtual void download(ParticleArrays& host) = 0;
+  // The gauges' kernel sums of the fluid at `count` points (interpolation.hpp)
+  // after the cell list, [mDBC] boundary densities and pressures are brought
+  // up to the current positions (as Solver::refresh): only the sums travel.
+  virtual void sample_fluid(const position_t* x, const position_t* z, int count, PointSums* sums) = 0;
   virtual std::string describe() const = 0;  // "cuda: NVIDIA H100 ..."
 };
 

@@ -146,8 +146,8 @@ class Solver : private StepStages {
   // (for gauges and snapshots between steps) and returns the views.
   void refresh();
   // Kernel sums of the fluid at the points (x[i], z[i]) of the current state
-  // (interpolation.hpp; the gauges): an OpenMP loop over the points, after
-  // refresh() (which brings a cuda backend's state to the host mirror).
+  // (interpolation.hpp; the gauges), on the backend that holds the state: the
+  // CPU loops over the points, the cuda backend returns only the sums.
   void sample_fluid(const std::vector<position_t>& x, const std::vector<position_t>& z,
                     std::vector<PointSums>& sums);
   ParticleView particle_view() const;
