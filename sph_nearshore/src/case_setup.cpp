@@ -491,8 +491,9 @@ PhysicsOptions read_physics(const CaseTable& t) {
   return ph;
 }
 
-void create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/, SceneBuilder& builder,
-                              double wall_top) {
+std::unique_ptr<RelaxationTarget> create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/,
+                                                           SceneBuilder& builder, double wall_top) {
+  std::unique_ptr<RelaxationTarget> relaxation;
   int index = 0;
   for (const CaseTable& t : root.tables("piston")) {
     const double x = t.required_number("x");
@@ -514,11 +515,13 @@ void create_prescribed_bodies(const CaseTable& root, const CaseFile& /*file*/, S
     const CaseTable domain = root.table("domain");
     mb->check_against_domain(builder.bed().at(mb->station_x()), domain.required_number("x_min"),
                              domain.required_number("x_max"), root.table("simulation").required_number("duration"));
-    builder.require_bed(mb->station_x() - mb->max_excursion() - (builder.boundary_layers() + 2) * dp,
+    builder.require_bed(mb->face_x() - mb->max_excursion() - (builder.boundary_layers() + 2) * dp,
                         mb->station_x());
     const auto rest = mb->rest_positions();
+    relaxation = mb->take_relaxation_target();
     builder.add_body("moving_boundary", rest, std::move(mb));
   }
+  return relaxation;
 }
 
 CaseSetup load_case(const std::string& path) {
@@ -587,7 +590,7 @@ CaseSetup load_case(const CaseFile& file) {
     builder.add_fluid(fx0, fx1, fz0, fz1, block);
   }
   // The bodies after the fluid: the moving boundary is built on its rows.
-  create_prescribed_bodies(root, file, builder, wall_top);
+  auto relaxation = create_prescribed_bodies(root, file, builder, wall_top);
 
   for (const CaseTable& t : root.tables("damping")) {
     DampingZone zone;
@@ -620,6 +623,7 @@ CaseSetup load_case(const CaseFile& file) {
   auto damping = std::move(setup.scene.damping);
   setup.scene = builder.finish(physics, top);
   setup.scene.damping = std::move(damping);
+  setup.scene.relaxation = std::move(relaxation);
   describe_fluid_rows(builder.fluid_rows(), dp, setup);
   for (const GaugeSpec& g : setup.gauges)
     if (g.x < setup.scene.x_min || g.x > setup.scene.x_max)

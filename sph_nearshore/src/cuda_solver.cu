@@ -8,7 +8,7 @@
 //   = cell list (stable radix sort by cell, cell starts by histogram + scan),
 //   [mDBC], pressure, interaction, reduction of the pair count and of the
 //   Monaghan & Kos maxima; predictor; corrector; upload of moving bodies;
-//   damping.
+//   damping; relaxation (the host's table uploaded).
 // The host sees three small transfers per step: the count of lost fluid and
 // the two stages' reductions; moving bodies upload their particles' positions
 // and velocities (evaluated on the host by their PrescribedMotion).
@@ -35,6 +35,7 @@
 #include "hycoast/sph/backend_rules.hpp"
 #include "hycoast/sph/interaction_setup.hpp"
 #include "hycoast/sph/modified_dbc.hpp"
+#include "hycoast/sph/relaxation_zone.hpp"
 #include "hycoast/sph/solver.hpp"
 #include "hycoast/sph/symplectic.hpp"
 
@@ -238,6 +239,12 @@ __global__ void damping_kernel(int boundary_count, int count, const DampingZone*
   if (i < count) damp_velocity(zones, zone_count, x[i], dt, vx[i], vz[i]);
 }
 
+__global__ void relaxation_kernel(int boundary_count, int count, RelaxationTable table, const position_t* x,
+                                  const position_t* z, real* vx, real* vz) {
+  const int i = boundary_count + blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < count) relax_velocity(table, x[i], z[i], vx[i], vz[i]);
+}
+
 struct IsFluid {
   int boundary_count;
   __host__ __device__ bool operator()(int i) const { return i >= boundary_count; }
@@ -288,6 +295,12 @@ class CudaStepper final : public DeviceStepper {
     zones_.resize(scene.damping.size());
     upload(zones_.data(), scene.damping.data(), scene.damping.size());
     zone_count_ = static_cast<int>(scene.damping.size());
+    if (scene.relaxation) {
+      const RelaxationGeometry& g = scene.relaxation->geometry();
+      relax_u_.resize(std::size_t(g.nx) * g.nz);
+      relax_w_.resize(std::size_t(g.nx) * g.nz);
+      relax_keep_.resize(g.nx);
+    }
     if (physics_.boundary == BoundaryType::kModifiedDynamic) {
       ghost_dx_.resize(boundary_count_);
       ghost_dz_.resize(boundary_count_);
@@ -430,6 +443,22 @@ class CudaStepper final : public DeviceStepper {
     check(cudaGetLastError(), "damping");
   }
 
+  // The host's table uploaded, then the same relax_velocity per fluid particle.
+  void relax(const RelaxationTable& host) override {
+    if (count_ == boundary_count_) return;
+    const std::size_t nodes = std::size_t(host.nx) * host.nz;
+    upload(relax_u_.data(), host.u, nodes);
+    upload(relax_w_.data(), host.w, nodes);
+    upload(relax_keep_.data(), host.keep, std::size_t(host.nx));
+    RelaxationTable table = host;
+    table.u = relax_u_.data();
+    table.w = relax_w_.data();
+    table.keep = relax_keep_.data();
+    relaxation_kernel<<<blocks_for(count_ - boundary_count_), kBlock>>>(
+        boundary_count_, count_, table, state_.x.data(), state_.z.data(), state_.vx.data(), state_.vz.data());
+    check(cudaGetLastError(), "relaxation");
+  }
+
  private:
   static double as_double(unsigned long long bits) {
     double v;
@@ -538,6 +567,7 @@ class CudaStepper final : public DeviceStepper {
   DeviceArray<int> neighbours_, keep_, cell_, cell_sorted_, index_, sorted_, fluid_order_, cell_start_,
       cell_histogram_, selected_;
   DeviceArray<double> ghost_dx_, ghost_dz_;
+  DeviceArray<double> relax_u_, relax_w_, relax_keep_;  // this step's relaxation table
   DeviceArray<DampingZone> zones_;
   DeviceArray<unsigned char> temporary_;
   DeviceArray<StepReductions> reductions_device_;

@@ -9,6 +9,7 @@
 
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
+#include "hycoast/sph/piston.hpp"  // dispersion_wavenumber
 
 namespace hycoast::sph {
 namespace {
@@ -69,6 +70,60 @@ std::string format_number(double value) {
   return out.str();
 }
 
+// The relaxation zone's target (moving_boundary.hpp step 6): per MB row and
+// record the row velocity with its mean (steps 1-2) and the file's w there;
+// node x_k at SPH time t reads the record at t - (x_k - x_outer) / c on the
+// MB's shifted clock (the file at t + (x_h - x_k) / c), linear in time.
+class BoundaryFileTarget final : public RelaxationTarget {
+ public:
+  BoundaryFileTarget(RelaxationGeometry geometry, std::vector<double> time, std::vector<double> u,
+                     std::vector<double> w, double celerity, double ramp_duration)
+      : geometry_(geometry),
+        time_(std::move(time)),
+        u_(std::move(u)),
+        w_(std::move(w)),
+        celerity_(celerity),
+        ramp_duration_(ramp_duration) {}
+
+  const RelaxationGeometry& geometry() const override { return geometry_; }
+
+  void evaluate(double t, double* u, double* w) const override {
+    const int nx = geometry_.nx, nz = geometry_.nz;
+    const double dx = geometry_.dx(), factor = ramp_factor(t, ramp_duration_);
+    for (int k = 0; k < nx; ++k) {
+      const double s = std::clamp(t - k * dx / celerity_, time_.front(), time_.back());
+      const boundary::TimeInterval at = boundary::locate_time(time_, s);
+      const double* u0 = &u_[at.index * nz];
+      const double* w0 = &w_[at.index * nz];
+      for (int m = 0; m < nz; ++m) {
+        u[m * nx + k] = factor * ((1.0 - at.weight) * u0[m] + at.weight * u0[nz + m]);
+        w[m * nx + k] = factor * ((1.0 - at.weight) * w0[m] + at.weight * w0[nz + m]);
+      }
+    }
+  }
+
+ private:
+  RelaxationGeometry geometry_;
+  std::vector<double> time_, u_, w_;  // u_, w_: [record * nz + row]
+  double celerity_, ramp_duration_;
+};
+
+// The layer of height z among the K = `layers` layers whose interfaces
+// (K + 1, from the bed) are given: layer k holds z in [interfaces[k],
+// interfaces[k+1]); below the bed the bottom layer, above the surface the top.
+std::size_t layer_containing(const double* interfaces, std::size_t layers, double z) {
+  return static_cast<std::size_t>(std::upper_bound(interfaces + 1, interfaces + layers, z) - (interfaces + 1));
+}
+
+// z of a file bed profile at x (piecewise linear, constant beyond its ends).
+double profile_z(const std::vector<double>& px, const std::vector<double>& pz, double x) {
+  if (x <= px.front()) return pz.front();
+  if (x >= px.back()) return pz.back();
+  const std::size_t i = static_cast<std::size_t>(std::upper_bound(px.begin(), px.end(), x) - px.begin());
+  const double a = (x - px[i - 1]) / (px[i] - px[i - 1]);
+  return pz[i - 1] + a * (pz[i] - pz[i - 1]);
+}
+
 }  // namespace
 
 MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingBoundaryOptions& options)
@@ -102,13 +157,61 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
         "an offset in [0, " + format_number(data.time.back() - data.time.front()) + ") s into the record, got " +
             format_number(options_.time_offset)));
   }
-  std::vector<double> file_time(records);
-  for (std::size_t n = 0; n < records; ++n) file_time[n] = data.time[n] - start;
-  const std::size_t first_used = static_cast<std::size_t>(
-      std::upper_bound(file_time.begin(), file_time.end(), 0.0) - file_time.begin() - 1);
-
   std::vector<double> eta(records);
   for (std::size_t n = 0; n < records; ++n) eta[n] = data.eta_at(n, options_.station);
+
+  // 6. (first part) With a relaxation zone of length W the column stands at
+  // x_h - W and samples the file at t + W/c: the whole record is shifted by W/c.
+  const double relaxation_length = options_.relaxation_length;
+  double shift = 0.0;
+  if (relaxation_length < 0.0) throw std::invalid_argument("MovingBoundary: relaxation_length < 0");
+  if (relaxation_length > 0.0) {
+    const std::size_t first = static_cast<std::size_t>(
+        std::lower_bound(data.time.begin(), data.time.end(), start) - data.time.begin());
+    const double period = mean_zero_crossing_period(data.time, eta, std::min(first, records - 2));
+    if ((options_.celerity <= 0.0 || options_.relaxation_time <= 0.0) && !(period > 0.0)) {
+      throw InputError(input_message(file, "eta (station '" + station_name_ + "')",
+                                     "at least two zero up-crossings after the time offset, for the relaxation "
+                                     "zone's default celerity and relaxation time (or give both)"));
+    }
+    const double omega = period > 0.0 ? 2.0 * kPi / period : 0.0;
+    relaxation_celerity_ =
+        options_.celerity > 0.0
+            ? options_.celerity
+            : omega / dispersion_wavenumber(omega, station_depth_, header.provenance.gravity);
+    if (options_.relaxation_time <= 0.0) options_.relaxation_time = 0.1 / omega;
+    shift = relaxation_length / relaxation_celerity_;
+    if (start + shift >= data.time.back()) {
+      throw InputError(input_message(file, "time",
+                                     "a record longer than the time offset " + format_number(options_.time_offset) +
+                                         " s plus the relaxation zone's shift W/c = " + format_number(shift) + " s"));
+    }
+    // The shift is exact only over a flat bed: the file's bed profile must be
+    // the station depth over the zone, within dp/2.
+    const auto& bed_x = header.bed_x;
+    const auto& bed_z = header.bed_z;
+    if (!bed_x.empty()) {
+      const double x0 = station_x_ - relaxation_length, x1 = station_x_;
+      std::vector<double> probes{x0, x1};
+      for (std::size_t i = 0; i < bed_x.size(); ++i)
+        if (bed_x[i] > x0 && bed_x[i] < x1) probes.push_back(bed_x[i]);
+      for (const double x : probes) {
+        const double z = profile_z(bed_x, bed_z, x);
+        if (std::abs(z + station_depth_) > 0.5 * dp) {
+          throw InputError(input_message(
+              file, "bed_z",
+              "a flat bed over the relaxation zone [" + format_number(x0) + ", " + format_number(x1) +
+                  "] m at the station depth (z = " + format_number(-station_depth_) + " m within dp/2 = " +
+                  format_number(0.5 * dp) + " m), for its progressive-wave shift; z = " + format_number(z) +
+                  " m at x = " + format_number(x) + " m"));
+        }
+      }
+    }
+  }
+  std::vector<double> file_time(records);
+  for (std::size_t n = 0; n < records; ++n) file_time[n] = data.time[n] - start - shift;
+  const std::size_t first_used = static_cast<std::size_t>(
+      std::upper_bound(file_time.begin(), file_time.end(), 0.0) - file_time.begin() - 1);
   const double eta_max = *std::max_element(eta.begin() + first_used, eta.end());
   const double eta_min = *std::min_element(eta.begin() + first_used, eta.end());
 
@@ -139,10 +242,7 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
                                    ? &data.z_interface[data.interface_index(n, options_.station, 0)]
                                    : still_interfaces.data();
     for (std::size_t j = 0; j < levels; ++j) {
-      // Layer k holds z in [interfaces[k], interfaces[k+1]); below the bed the
-      // bottom layer, above the surface the top layer.
-      const double* upper = std::upper_bound(interfaces + 1, interfaces + layers, level_z_[j]);
-      raw[n * levels + j] = u[upper - (interfaces + 1)];
+      raw[n * levels + j] = u[layer_containing(interfaces, layers, level_z_[j])];
     }
   }
 
@@ -173,6 +273,36 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     }
   } else {
     smooth = raw;
+  }
+
+  // 6. (second part) The zone's target: these rows' velocities with their mean,
+  // and the file's w linear in z between the interfaces of the mapping.
+  if (relaxation_length > 0.0) {
+    std::vector<double> w(records * levels);
+    for (std::size_t n = 0; n < records; ++n) {
+      const double* wn = &data.w[data.interface_index(n, options_.station, 0)];
+      const double* interfaces = options_.mapping == LayerMapping::sigma
+                                     ? &data.z_interface[data.interface_index(n, options_.station, 0)]
+                                     : still_interfaces.data();
+      for (std::size_t j = 0; j < levels; ++j) {
+        const double z = std::clamp(level_z_[j], interfaces[0], interfaces[layers]);
+        const std::size_t k = layer_containing(interfaces, layers, z);
+        const double span = interfaces[k + 1] - interfaces[k];
+        const double a = span > 0.0 ? (z - interfaces[k]) / span : 0.0;
+        w[n * levels + j] = (1.0 - a) * wn[k] + a * wn[k + 1];
+      }
+    }
+    RelaxationGeometry geometry;
+    geometry.x_outer = station_x_ - relaxation_length;
+    geometry.x_inner = station_x_;
+    geometry.nx = std::max(2, static_cast<int>(std::ceil(relaxation_length / dp - 1e-9)) + 1);
+    geometry.nz = static_cast<int>(levels);
+    geometry.z0 = level_z_.front();
+    geometry.dz = dz;
+    geometry.time_scale = options_.relaxation_time;
+    if (levels < 2) throw InputError(input_message(file, "eta", "a column of at least two rows for the zone"));
+    relaxation_target_ = std::make_unique<BoundaryFileTarget>(geometry, file_time, smooth, std::move(w),
+                                                              relaxation_celerity_, options_.ramp_duration);
   }
 
   // 3. Drift removal, per row, on the whole record (the filter may look before SPH time 0).
@@ -330,6 +460,24 @@ std::unique_ptr<MovingBoundary> MovingBoundary::from_case(const CaseTable& table
   options.time_offset = table.number("time_offset", 0.0, Range::non_negative());
   options.ramp_duration = table.number("ramp_duration", 0.0, Range::non_negative());
   options.sample_at_face = table.choice("sampling", "rest", {"rest", "face"}) == "face";
+  options.relaxation_length = table.number("relaxation_length", 0.0, Range::non_negative());
+  options.relaxation_time = table.optional_number("relaxation_time", Range::positive()).value_or(-1.0);
+  options.celerity = table.optional_number("celerity", Range::positive()).value_or(-1.0);
+  if (options.relaxation_length > 0.0) {
+    // The zone's shift assumes a flat bed: the SPH bed must be the station depth there too.
+    const double x_h = data.header.stations[options.station].x, depth = data.header.stations[options.station].depth;
+    const double x0 = x_h - options.relaxation_length;
+    const int samples = static_cast<int>(std::ceil(options.relaxation_length / particle_spacing)) + 1;
+    for (int i = 0; i < samples; ++i) {
+      const double x = std::min(x_h, x0 + i * particle_spacing), z = bed_z_at(x);
+      if (std::abs(z + depth) > 0.5 * particle_spacing) {
+        table.fail("relaxation_length",
+                   "a flat SPH bed over the relaxation zone [" + format_number(x0) + ", " + format_number(x_h) +
+                       "] m at the station depth of " + options.file_name + " (z = " + format_number(-depth) +
+                       " m within dp/2); the bed is at z = " + format_number(z) + " m at x = " + format_number(x) + " m");
+      }
+    }
+  }
   return std::make_unique<MovingBoundary>(data, options);
 }
 
@@ -344,7 +492,7 @@ void MovingBoundary::check_against_domain(double bed_z_at_mb, double domain_x_mi
         "the still-water depth " + format_number(station_depth_) + " m to match the SPH bed at the moving boundary (z = " +
             format_number(bed_z_at_mb) + " m) within dp/2 = " + format_number(0.5 * dp) + " m"));
   }
-  const double column_back = station_x_ - options_.particle_layers * dp - max_excursion_;
+  const double column_back = face_x() - options_.particle_layers * dp - max_excursion_;
   if (station_x_ < domain_x_min || station_x_ > domain_x_max || column_back < domain_x_min) {
     throw InputError(input_message(
         file, "station_x" + station,
@@ -356,7 +504,10 @@ void MovingBoundary::check_against_domain(double bed_z_at_mb, double domain_x_mi
     throw InputError(input_message(file, "time",
                                    "a record covering the SPH run of " + format_number(run_duration) +
                                        " s from the time offset " + format_number(options_.time_offset) +
-                                       " s; it covers only " + format_number(end_time_) + " s"));
+                                       " s" + (relaxation_celerity_ > 0.0 ? " plus the relaxation zone's shift W/c = " +
+                                                   format_number(options_.relaxation_length / relaxation_celerity_) + " s"
+                                                             : std::string()) +
+                                       "; it covers only " + format_number(end_time_) + " s"));
   }
 }
 
@@ -364,7 +515,7 @@ std::vector<std::array<double, 2>> MovingBoundary::rest_positions() const {
   std::vector<std::array<double, 2>> positions;
   positions.reserve(level_z_.size() * static_cast<std::size_t>(options_.particle_layers));
   for (int column = 0; column < options_.particle_layers; ++column) {
-    for (const double z : level_z_) positions.push_back({station_x_ - (column + 0.5) * options_.particle_spacing, z});
+    for (const double z : level_z_) positions.push_back({face_x() - (column + 0.5) * options_.particle_spacing, z});
   }
   return positions;
 }
@@ -422,6 +573,10 @@ std::string MovingBoundary::describe() const {
     case DriftRemoval::running_mean: out << "running mean over " << drift_window_ << " s removed"; break;
   }
   if (face_celerity_ > 0.0) out << ", sampled at the face (c " << face_celerity_ << " m/s)";
+  if (relaxation_celerity_ > 0.0)
+    out << ", face at x " << face_x() << " m behind a relaxation zone to x " << station_x_ << " m (toward the file's "
+        << "velocities with their mean, shifted at c " << relaxation_celerity_ << " m/s, tau "
+        << options_.relaxation_time << " s)";
   out << ", max excursion " << max_excursion_ << " m (" << max_excursion_ / dp << " dp), max row separation "
       << max_neighbour_separation_ << " m";
   return out.str();

@@ -291,6 +291,36 @@ void Solver::damp(double dt) {
   for (int i = boundary_count(); i < n; ++i) damp_velocity(zones, zone_count, p_.x[i], dt, p_.vx[i], p_.vz[i]);
 }
 
+RelaxationTable Solver::relaxation_table(double t, double dt) {
+  const RelaxationGeometry& g = scene_.relaxation->geometry();
+  const std::size_t nodes = static_cast<std::size_t>(g.nx) * g.nz;
+  relax_u_.resize(nodes);
+  relax_w_.resize(nodes);
+  relax_keep_.resize(g.nx);
+  scene_.relaxation->evaluate(t, relax_u_.data(), relax_w_.data());
+  // keep = exp(-w dt / tau), the exact relaxation over the step (relaxation_zone.hpp).
+  for (int k = 0; k < g.nx; ++k)
+    relax_keep_[k] = std::exp(-relaxation_weight(1.0 - double(k) / (g.nx - 1)) * dt / g.time_scale);
+  RelaxationTable table;
+  table.x_outer = g.x_outer;
+  table.x_inner = g.x_inner;
+  table.inverse_dx = 1.0 / g.dx();
+  table.z0 = g.z0;
+  table.inverse_dz = 1.0 / g.dz;
+  table.nx = g.nx;
+  table.nz = g.nz;
+  table.u = relax_u_.data();
+  table.w = relax_w_.data();
+  table.keep = relax_keep_.data();
+  return table;
+}
+
+void Solver::relax(const RelaxationTable& table) {
+  const int n = particle_count();
+#pragma omp parallel for schedule(static)
+  for (int i = boundary_count(); i < n; ++i) relax_velocity(table, p_.x[i], p_.z[i], p_.vx[i], p_.vz[i]);
+}
+
 // The state at t^n is kept in x0_ ... rho0_ for the corrector.
 void Solver::predict(double dt) {
   x0_ = p_.x;
@@ -363,12 +393,14 @@ void Solver::step(double max_dt) {
   update_bodies(counters_.time + 0.5 * dt);
   stages.bodies_moved(p_);
 
-  // Stage 2: derivatives at t^{n+1/2}, corrector, moving bodies and damping at t^{n+1}.
+  // Stage 2: derivatives at t^{n+1/2}, corrector, moving bodies, damping and
+  // relaxation at t^{n+1}.
   const StageReductions second = stages.interact(false);
   stages.correct(dt);
   update_bodies(counters_.time + dt);
   stages.bodies_moved(p_);
   stages.damp(dt);
+  if (scene_.relaxation) stages.relax(relaxation_table(counters_.time + dt, dt));
 
   counters_.interactions += first.pairs + second.pairs;
   counters_.time += dt;

@@ -1,14 +1,17 @@
 // The moving boundary on synthetic boundary data built in memory: exact
 // displacement for velocities the file's linear time interpolation represents
 // exactly, the linear-theory velocity profile, bounded drift over 50 periods,
-// rows that never tear apart, the checks made before any particle moves, and
-// rows on the scene's (stretched) fluid rows.
+// rows that never tear apart, the checks made before any particle moves,
+// rows on the scene's (stretched) fluid rows, and the relaxation zone in front
+// of the MB (its target, its exact update, its checks, and an SPH flume where
+// it carries the file's mean current across x_h, which the closed MB cannot).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +26,8 @@
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/case_setup.hpp"
 #include "hycoast/sph/moving_boundary.hpp"
+#include "hycoast/sph/relaxation_zone.hpp"
+#include "hycoast/sph/solver.hpp"
 
 namespace {
 
@@ -546,6 +551,242 @@ TEST(MovingBoundaryScene, RowsLieOnTheFluidRowsWhereTheDepthIsNoWholeNumberOfDp)
     ASSERT_EQ(x[i], mb_body->rest_x[i] + mb->displacement(row, t)) << "particle " << i;
     ASSERT_EQ(vx[i], mb->velocity(row, t));
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The relaxation zone (moving_boundary.hpp step 6, relaxation_zone.hpp).
+
+// A wave over a mean current with zero depth integral, forward near the
+// surface and back at the bed (a Stokes-drift / return-flow pair that a
+// closed MB cannot carry): U(z) = -U0 cos(pi (z + d) / d), layer means exact.
+constexpr double kCurrent = 0.05;  // U0, m/s
+double mean_current(double z, double depth) { return -kCurrent * std::cos(kPi * (z + depth) / depth); }
+BoundaryData wave_on_current(const LinearWave& wave, double duration) {
+  BoundaryData data = make_data(wave.depth, 8, duration, 0.02, [&](double t) { return wave.eta(t); },
+                                [&](double t, double lo, double hi) {
+                                  const double d = wave.depth;
+                                  const double current = -kCurrent * d / (kPi * (hi - lo)) *
+                                                         (std::sin(kPi * (hi + d) / d) - std::sin(kPi * (lo + d) / d));
+                                  return wave.layer_mean(t, lo, hi) + current;
+                                });
+  data.header.provenance.title = "synthetic";
+  data.header.provenance.output_interval = 0.02;
+  data.header.provenance.gravity = kGravity;
+  return data;
+}
+
+// The target is the file's row velocity with its mean kept, shifted in time
+// by (x_h - x) / c along the zone, c the linear phase speed at the record's
+// mean period; the MB at x_h - W samples the file at t + W/c.
+TEST(RelaxationZone, TargetIsTheShiftedFileVelocityWithItsMean) {
+  LinearWave wave;
+  wave.height = 0.02;
+  const double dp = 0.04, width = 0.4;
+  const BoundaryData data = wave_on_current(wave, 20.0);
+  auto options = options_for(dp, wave.depth);
+  options.relaxation_length = width;
+  MovingBoundary mb(data, options);
+  const double c = wave.omega() / wave.k();
+  EXPECT_NEAR(mb.relaxation_celerity(), c, 1e-3 * c);
+  EXPECT_NEAR(mb.face_x(), 10.0 - width, 1e-12);
+  EXPECT_NEAR(mb.end_time(), 20.0 - width / mb.relaxation_celerity(), 1e-9);
+  for (const auto& p : mb.rest_positions()) EXPECT_LT(p[0], 10.0 - width);
+
+  // The MB without the zone, drift kept: the row velocities at x_h that the target shifts.
+  auto plain = options_for(dp, wave.depth);
+  plain.drift = DriftRemoval::none;
+  const MovingBoundary at_station(data, plain);
+
+  auto target = mb.take_relaxation_target();
+  ASSERT_NE(target, nullptr);
+  EXPECT_EQ(mb.take_relaxation_target(), nullptr) << "handed over once";
+  const auto& g = target->geometry();
+  EXPECT_DOUBLE_EQ(g.x_outer, 10.0 - width);
+  EXPECT_DOUBLE_EQ(g.x_inner, 10.0);
+  EXPECT_EQ(g.nx, 11);
+  EXPECT_EQ(static_cast<std::size_t>(g.nz), mb.level_count());
+  EXPECT_NEAR(g.time_scale, 0.1 / wave.omega(), 1e-3 / wave.omega());
+  std::vector<double> u(g.nx * g.nz), w(g.nx * g.nz);
+  double mean_error = 0.0;
+  const int samples = 300;
+  std::vector<double> mean(g.nz, 0.0);
+  for (int i = 0; i < samples; ++i) {
+    const double t = 5.0 + 4.0 * wave.period * i / samples;  // four whole periods
+    target->evaluate(t, u.data(), w.data());
+    for (int k = 0; k < g.nx; ++k) {
+      const double x = g.x_outer + k * g.dx();
+      for (int m = 0; m < g.nz; ++m) {
+        ASSERT_NEAR(u[m * g.nx + k], at_station.velocity(m, t + (10.0 - x) / mb.relaxation_celerity()), 1e-12);
+      }
+    }
+    for (int m = 0; m < g.nz; ++m) mean[m] += u[m * g.nx] / samples;
+  }
+  // The mean over whole periods is the current (rows below the trough; the
+  // 8 layers and the vertical smoothing cost a few percent of U0).
+  for (int m = 0; m < g.nz; ++m) {
+    const double z = g.z0 + m * g.dz;
+    if (z > -wave.height) continue;
+    mean_error = std::max(mean_error, std::abs(mean[m] - mean_current(z, wave.depth)));
+  }
+  EXPECT_LT(mean_error, 0.1 * kCurrent);
+  // ... while the MB's own rows have zero mean (drift control): the zone carries what the MB cannot.
+  double mb_mean = 0.0;
+  for (int i = 0; i < samples; ++i) mb_mean += mb.velocity(0, 5.0 + 4.0 * wave.period * i / samples) / samples;
+  EXPECT_LT(std::abs(mb_mean), 0.1 * kCurrent);
+}
+
+// The update is the exact relaxation u_T + (u - u_T) exp(-w dt / tau): two
+// half steps give one whole step at the table's nodes, so the result does
+// not depend on dt; between nodes the factor is linear in x (no exp per
+// particle, so the CPU and CUDA agree bit for bit), which leaves a
+// dependence of second order in dt: below 1e-3 of the change here.
+TEST(RelaxationZone, UpdateDoesNotDependOnTheStepSize) {
+  using hycoast::sph::RelaxationTable;
+  const double tau = 0.05, x_outer = 1.0, x_inner = 2.0;
+  const int nx = 5, nz = 3;
+  std::vector<double> u(nx * nz), w(nx * nz);
+  for (int m = 0; m < nz; ++m)
+    for (int k = 0; k < nx; ++k) {
+      u[m * nx + k] = 0.1 * k - 0.05 * m;
+      w[m * nx + k] = 0.02 * m;
+    }
+  auto table_for = [&](double dt, std::vector<double>& keep) {
+    keep.resize(nx);
+    for (int k = 0; k < nx; ++k)
+      keep[k] = std::exp(-hycoast::sph::relaxation_weight(1.0 - double(k) / (nx - 1)) * dt / tau);
+    RelaxationTable t;
+    t.x_outer = x_outer;
+    t.x_inner = x_inner;
+    t.inverse_dx = (nx - 1) / (x_inner - x_outer);
+    t.z0 = -1.0;
+    t.inverse_dz = 2.0;
+    t.nx = nx;
+    t.nz = nz;
+    t.u = u.data();
+    t.w = w.data();
+    t.keep = keep.data();
+    return t;
+  };
+  EXPECT_DOUBLE_EQ(hycoast::sph::relaxation_weight(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(hycoast::sph::relaxation_weight(0.0), 0.0);
+  EXPECT_NEAR(hycoast::sph::relaxation_weight(0.5), 0.0538, 1e-4);  // Jacobsen et al. 2012 eq. 6
+  std::vector<double> keep_whole, keep_half;
+  const RelaxationTable whole = table_for(0.001, keep_whole), half = table_for(0.0005, keep_half);  // dt / tau 0.02, as in SPH
+  for (const double x : {0.5, 1.0, 1.25, 1.3, 1.75, 1.9, 1.999}) {
+    const bool node = x <= 1.0 || std::abs(x - 1.25) < 1e-12 || std::abs(x - 1.75) < 1e-12;
+    for (const double z : {-1.2, -0.8, -0.25, 0.3}) {
+      double vx1 = 0.4, vz1 = -0.1, vx2 = 0.4, vz2 = -0.1;
+      hycoast::sph::relax_velocity(whole, x, z, vx1, vz1);
+      hycoast::sph::relax_velocity(half, x, z, vx2, vz2);
+      hycoast::sph::relax_velocity(half, x, z, vx2, vz2);
+      const double tolerance_x = node ? 1e-14 : 1e-3 * std::abs(vx1 - 0.4);
+      const double tolerance_z = node ? 1e-14 : 1e-3 * std::abs(vz1 + 0.1);
+      EXPECT_NEAR(vx1, vx2, tolerance_x) << x << " " << z;
+      EXPECT_NEAR(vz1, vz2, tolerance_z) << x << " " << z;
+      EXPECT_GT(std::abs(vx1 - 0.4), 0.0) << "the zone acts inside";
+    }
+  }
+  // At x_outer (weight 1) a long relaxation reaches the target; at and beyond x_inner nothing changes.
+  std::vector<double> keep_long;
+  const RelaxationTable long_step = table_for(100.0 * tau, keep_long);
+  double vx = 0.4, vz = -0.1;
+  hycoast::sph::relax_velocity(long_step, x_outer, -1.0, vx, vz);
+  EXPECT_NEAR(vx, u[0], 1e-12);
+  EXPECT_NEAR(vz, w[0], 1e-12);
+  vx = 0.4;
+  vz = -0.1;
+  hycoast::sph::relax_velocity(long_step, x_inner, -1.0, vx, vz);
+  EXPECT_EQ(vx, 0.4);
+  EXPECT_EQ(vz, -0.1);
+}
+
+TEST(RelaxationZone, RefusesASlopingBedOrAShortRecordInTheZone) {
+  LinearWave wave;
+  const double dp = 0.04;
+  BoundaryData data = wave_on_current(wave, 10.0);
+  auto options = options_for(dp, wave.depth);
+  options.relaxation_length = 0.8;
+  // A slope starting inside the zone: the bed at x_h - W is 0.1 m deeper.
+  data.header.bed_x = {0.0, 9.0, 9.5, 20.0};
+  data.header.bed_z = {-0.5, -0.5, -0.4, -0.4};
+  expect_input_error([&] { MovingBoundary(data, options); }, "bed_z");
+  data.header.bed_x = {0.0, 20.0};
+  data.header.bed_z = {-0.4, -0.4};
+  EXPECT_NO_THROW(MovingBoundary(data, options));
+  // The record must cover the time offset plus W/c.
+  options.time_offset = 10.0 - 0.5 * 0.8 / (wave.omega() / wave.k());
+  expect_input_error([&] { MovingBoundary(data, options); }, "time");
+  options.time_offset = 5.0;
+  const MovingBoundary mb(data, options);
+  expect_input_error([&] { mb.check_against_domain(-0.4, 0.0, 40.0, 5.0); }, "time");
+}
+
+// The point of the zone: SPH in a flat flume driven by the wave on a current.
+// The closed MB's rows have zero mean velocity (drift control), so without
+// the zone no mean current crosses x_h and the fluid in front of it has
+// (nearly) none; with the zone (W = d in front of the MB) the fluid leaves
+// x_h with the file's mean. Mean of the Shepard-filtered velocity over three
+// periods, d/2 in front of x_h, at z = -0.2 d and -0.8 d (U = +-0.81 U0).
+struct ZoneRun {
+  double mean_upper = 0, mean_lower = 0;  // m/s
+  double fluid_mass_change = 0;           // relative
+};
+
+ZoneRun run_flume_on_current(double relaxation_length) {
+  LinearWave wave;
+  wave.height = 0.02;
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/relaxation";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/current.nc";
+  hycoast::boundary::write_file(file, wave_on_current(wave, 12.0));
+  // dp = d/10; the MB face at x_h - W, the fluid from there; a damping zone at the far wall.
+  std::ostringstream text;
+  text << "[simulation]\ndp = 0.04\nduration = 9.0\n[physics]\ncoefh = 1.5\nboundary = 'mdbc'\n"
+       << "density_diffusion = 'none'\nboundary_viscosity_factor = 0.0\n[domain]\nx_min = 9.0\nx_max = 13.2\n"
+       << "left_wall = false\nwall_top = 0.2\n[seabed]\nz = -0.4\n[moving_boundary]\nfile = '" << file << "'\n"
+       << "relaxation_length = " << relaxation_length << "\n[[fluid]]\nx_min = " << 10.0 - relaxation_length
+       << "\nz_max = 0.0\n[[damping]]\nx_start = 12.0\nx_end = 13.2\n";
+  const auto case_file = hycoast::CaseFile::from_string(text.str(), dir + "/current.toml");
+  hycoast::sph::CaseSetup setup = hycoast::sph::load_case(*case_file);
+  EXPECT_EQ(setup.scene.relaxation != nullptr, relaxation_length > 0.0);
+  hycoast::sph::Solver solver(std::move(setup.scene));
+  const double mass0 = solver.fluid_mass();
+  const std::vector<double> x{10.2, 10.2}, z{-0.08, -0.32};
+  std::vector<hycoast::sph::PointSums> sums;
+  ZoneRun run;
+  const double start = 9.0 - 3.0 * wave.period, interval = 0.025;
+  int samples = 0;
+  for (double next = start; next <= 9.0 + 1e-9; next += interval) {
+    while (solver.time() < next - 1e-12) solver.step(next - solver.time());
+    solver.sample_fluid(x, z, sums);
+    run.mean_upper += sums[0].vx / sums[0].shepard;
+    run.mean_lower += sums[1].vx / sums[1].shepard;
+    ++samples;
+  }
+  run.mean_upper /= samples;
+  run.mean_lower /= samples;
+  run.fluid_mass_change = (solver.fluid_mass() - mass0) / mass0;
+  return run;
+}
+
+TEST(RelaxationZoneFlume, CarriesTheFileMeanCurrentAcrossTheHybridizationPoint) {
+  const double expected_upper = mean_current(-0.08, 0.4), expected_lower = mean_current(-0.32, 0.4);
+  const ZoneRun closed = run_flume_on_current(0.0);
+  const ZoneRun zone = run_flume_on_current(0.4);
+  RecordProperty("closed_mean_upper", std::to_string(closed.mean_upper));
+  RecordProperty("closed_mean_lower", std::to_string(closed.mean_lower));
+  RecordProperty("zone_mean_upper", std::to_string(zone.mean_upper));
+  RecordProperty("zone_mean_lower", std::to_string(zone.mean_lower));
+  std::printf("mean current d/2 in front of x_h (file %+.4f / %+.4f m/s): closed MB %+.4f / %+.4f, zone %+.4f / %+.4f\n",
+              expected_upper, expected_lower, closed.mean_upper, closed.mean_lower, zone.mean_upper, zone.mean_lower);
+  EXPECT_EQ(zone.fluid_mass_change, 0.0) << "the zone creates and deletes no particle";
+  // Without the zone the current does not cross x_h: less than half of it arrives.
+  EXPECT_GT(std::abs(closed.mean_upper - expected_upper), 0.5 * std::abs(expected_upper));
+  EXPECT_LT(std::abs(zone.mean_upper - expected_upper), 0.25 * std::abs(expected_upper));
+  EXPECT_LT(std::abs(zone.mean_lower - expected_lower), 0.25 * std::abs(expected_lower));
 }
 
 }  // namespace

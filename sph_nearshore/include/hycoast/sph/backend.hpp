@@ -7,7 +7,8 @@
 // the host reads it (gauges, snapshots, energy). The order of a step is
 // written once (Solver::step); each backend provides only the stages
 // (StepStages below), which call the same HOST_DEVICE physics
-// (interaction.hpp, symplectic.hpp, modified_dbc.hpp, backend_rules.hpp), so
+// (interaction.hpp, symplectic.hpp, modified_dbc.hpp, backend_rules.hpp,
+// relaxation_zone.hpp), so
 // tests/gpu checks that the two agree bit for bit.
 #pragma once
 
@@ -19,6 +20,7 @@ namespace hycoast::sph {
 struct Scene;
 struct ParticleArrays;
 struct CellGridView;
+struct RelaxationTable;
 
 enum class ComputeBackend { kCpu, kCuda };
 
@@ -67,6 +69,9 @@ class StepStages {
   virtual void bodies_moved(const ParticleArrays& host) = 0;
   // Velocities of fluid in the damping zones, over the step dt.
   virtual void damp(double dt) = 0;
+  // Velocities of fluid in the relaxation zone toward this step's table
+  // (relaxation_zone.hpp; host arrays, which a device backend uploads).
+  virtual void relax(const RelaxationTable& table) = 0;
 };
 
 // The device-resident state and stages of one Solver (made by make_cuda_stepper).

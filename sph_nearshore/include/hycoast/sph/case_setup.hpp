@@ -162,9 +162,10 @@ CaseSetup load_case(const CaseFile& file);
 
 // The one place where bodies with prescribed motion are created from a case
 // file ([[piston]] here; the coupling adds [moving_boundary]), after the
-// [[fluid]] blocks: the moving boundary is built on their rows.
-void create_prescribed_bodies(const CaseTable& root, const CaseFile& file, SceneBuilder& builder,
-                              double wall_top);
+// [[fluid]] blocks: the moving boundary is built on their rows. Returns the
+// relaxation zone's target where the moving boundary has one (else null).
+std::unique_ptr<RelaxationTarget> create_prescribed_bodies(const CaseTable& root, const CaseFile& file,
+                                                           SceneBuilder& builder, double wall_top);
 
 PhysicsOptions read_physics(const CaseTable& table);
 

@@ -32,6 +32,20 @@
 //     periodic waves the face velocity has a mean, the piston's second-order
 //     mass flux <X du/dt> / c, that would otherwise carry the row away.
 //  5. Ramp-up: a half-cosine factor over the first `ramp_duration` seconds.
+//  6. Optional relaxation zone (`relaxation_length` W > 0, relaxation_zone.hpp):
+//     the column stands at x_h - W and the fluid between x_h - W and x_h is
+//     relaxed toward the file's velocities. The file holds them at x_h only;
+//     for x < x_h the target is the progressive-wave shift
+//       u_T(x, z, t) = u_file(z, t + (x_h - x) / c),
+//     c the linear phase speed at the record's mean zero-crossing period and
+//     the station depth (or `celerity`), and the MB samples the file at
+//     t + W/c likewise (steps 1-5 on the shifted record). The shift is exact
+//     only for a progressive narrow-band wave over a flat bed in the zone (the
+//     bed is checked flat there); the mean current (the return flow below the
+//     trough) does not depend on x and is carried exactly. The target is the
+//     row velocity of steps 1-2 (layer mapping and vertical smoothing, on the
+//     MB's own rows) with the mean kept, ramped as step 5; w is the file's w,
+//     linear in z between the interfaces that the mapping uses.
 // The result is one value per record and level; between records the velocity
 // is linear in time (the file's own time interpolation), and the displacement
 // is the exact integral of that piecewise-linear velocity, from precomputed
@@ -48,6 +62,7 @@
 
 #include "hycoast/boundary_file.hpp"
 #include "hycoast/sph/prescribed_motion.hpp"
+#include "hycoast/sph/relaxation_zone.hpp"
 
 namespace hycoast {
 class CaseTable;
@@ -97,6 +112,15 @@ struct MovingBoundaryOptions {
   // Sample the file at the face's current position (step 4 above) instead of
   // at the rest position x_h.
   bool sample_at_face = false;
+  // Relaxation zone in front of the column (step 6): its length W (m; 0: none,
+  // the column's face at the station as always), the relaxation time tau where
+  // the weight is 1 (s; negative: 0.1 / omega at the mean zero-crossing
+  // period, so a wave-frequency target is followed within 0.5 % in amplitude
+  // there), and the celerity of the shift (m/s; negative: the linear phase
+  // speed at that period and the station depth).
+  double relaxation_length = 0.0;
+  double relaxation_time = -1.0;
+  double celerity = -1.0;
 };
 
 class MovingBoundary final : public PrescribedMotion {
@@ -111,7 +135,9 @@ class MovingBoundary final : public PrescribedMotion {
   // Keys: file, station (name; default the first), layers (default
   // `boundary_layers`), margin, mapping ("sigma" | "still_water"),
   // smoothing_width, drift ("running_mean" | "record_mean" | "none"),
-  // drift_window, time_offset, ramp_duration, sampling ("rest" | "face").
+  // drift_window, time_offset, ramp_duration, sampling ("rest" | "face"),
+  // relaxation_length, relaxation_time, celerity (step 6; InputError naming
+  // the case file where the SPH bed is not flat over the zone).
   // The rows follow the SPH lattice: z = bed_z_at(station x) + (j + 1/2) dz,
   // dz = row_spacing (the scene's fluid rows).
   static std::unique_ptr<MovingBoundary> from_case(const CaseTable& table, double particle_spacing,
@@ -122,13 +148,14 @@ class MovingBoundary final : public PrescribedMotion {
   // naming the boundary file and the field: the station depth differs from the
   // SPH bed at the MB (`bed_z_at_mb`, z of the bed) by more than dp/2; the
   // station lies outside [domain_x_min, domain_x_max]; the run is longer than
-  // end_time().
+  // end_time(), which the zone's shift W/c shortens.
   void check_against_domain(double bed_z_at_mb, double domain_x_min, double domain_x_max,
                             double run_duration) const;
 
   // Rest positions (x, z) of the MB particles: `particle_layers` columns at
-  // x = station x - (i + 1/2) dp, so that the face of the column (where the
-  // fluid lattice begins, at larger x) is the station; rows row_spacing
+  // x = face_x() - (i + 1/2) dp, so that the face of the column (where the
+  // fluid lattice begins, at larger x) is the station (less W with a
+  // relaxation zone); rows row_spacing
   // apart from lowest_particle_z up to the highest crest plus the margin.
   std::vector<std::array<double, 2>> rest_positions() const;
 
@@ -149,6 +176,13 @@ class MovingBoundary final : public PrescribedMotion {
   double max_excursion() const { return max_excursion_; }
   double max_neighbour_separation() const { return max_neighbour_separation_; }
   double station_x() const { return station_x_; }
+  // x of the column's face at rest: the station, less the relaxation length.
+  double face_x() const { return station_x_ - options_.relaxation_length; }
+  // The zone's target (step 6), handed over once to the scene (Scene::relaxation);
+  // null without a zone or once taken.
+  std::unique_ptr<RelaxationTarget> take_relaxation_target() { return std::move(relaxation_target_); }
+  // Celerity of the zone's shift (m/s); 0 without a zone.
+  double relaxation_celerity() const { return relaxation_celerity_; }
   double station_depth() const { return station_depth_; }
   double drift_window() const { return drift_window_; }
   // Celerity of the sampling at the face (m/s); 0 when sampling at x_h.
@@ -169,6 +203,8 @@ class MovingBoundary final : public PrescribedMotion {
   // cumulative integral, the displacement.
   std::vector<boundary::CumulativeIntegral> rows_;
   double max_excursion_ = 0.0, max_neighbour_separation_ = 0.0;
+  double relaxation_celerity_ = 0.0;
+  std::unique_ptr<RelaxationTarget> relaxation_target_;
 };
 
 }  // namespace hycoast::sph

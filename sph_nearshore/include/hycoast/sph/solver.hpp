@@ -19,6 +19,7 @@
 #include "hycoast/sph/physics_options.hpp"
 #include "hycoast/sph/precision.hpp"
 #include "hycoast/sph/prescribed_motion.hpp"
+#include "hycoast/sph/relaxation_zone.hpp"
 
 namespace hycoast::sph {
 
@@ -56,6 +57,9 @@ struct Scene {
   // boundary particle b across the boundary interface (size boundary_count).
   std::vector<double> ghost_dx, ghost_dz;
   std::vector<DampingZone> damping;
+  // Optional relaxation zone and its target (relaxation_zone.hpp; the
+  // coupling's moving boundary makes it: MovingBoundary::take_relaxation_target).
+  std::unique_ptr<RelaxationTarget> relaxation;
   // Domain box: fluid particles leaving it (or turning non-finite) are removed.
   double x_min = 0, x_max = 0, z_min = 0, z_max = 0;
   double sound_speed = 0;  // c0, m s-1
@@ -173,6 +177,9 @@ class Solver : private StepStages {
   void correct(double dt) override;
   void bodies_moved(const ParticleArrays& host) override;
   void damp(double dt) override;
+  void relax(const RelaxationTable& table) override;
+  // The relaxation zone's table at time t for a step dt, in relax_u_ ... (host arrays).
+  RelaxationTable relaxation_table(double t, double dt);
   template <class ParticleStage>
   void integrate(double dt, ParticleStage stage);  // the loop of predict and correct
 
@@ -187,6 +194,7 @@ class Solver : private StepStages {
   SolverCounters counters_;
   bool fresh_ = false;  // cell list and pressures match the positions
   std::vector<double> motion_x_, motion_z_, motion_vx_, motion_vz_;
+  std::vector<double> relax_u_, relax_w_, relax_keep_;  // this step's relaxation table
   std::unique_ptr<DeviceStepper> device_;  // null: the OpenMP loops
   mutable bool host_stale_ = false;        // p_ behind the device state
 };
