@@ -240,9 +240,9 @@ __global__ void damping_kernel(int boundary_count, int count, const DampingZone*
 }
 
 __global__ void relaxation_kernel(int boundary_count, int count, RelaxationTable table, const position_t* x,
-                                  const position_t* z, real* vx, real* vz) {
+                                  const position_t* z, real* vx) {
   const int i = boundary_count + blockIdx.x * blockDim.x + threadIdx.x;
-  if (i < count) relax_velocity(table, x[i], z[i], vx[i], vz[i]);
+  if (i < count) relax_velocity(table, x[i], z[i], vx[i]);
 }
 
 struct IsFluid {
@@ -298,7 +298,6 @@ class CudaStepper final : public DeviceStepper {
     if (scene.relaxation) {
       const RelaxationGeometry& g = scene.relaxation->geometry();
       relax_u_.resize(std::size_t(g.nx) * g.nz);
-      relax_w_.resize(std::size_t(g.nx) * g.nz);
       relax_keep_.resize(g.nx);
     }
     if (physics_.boundary == BoundaryType::kModifiedDynamic) {
@@ -448,14 +447,12 @@ class CudaStepper final : public DeviceStepper {
     if (count_ == boundary_count_) return;
     const std::size_t nodes = std::size_t(host.nx) * host.nz;
     upload(relax_u_.data(), host.u, nodes);
-    upload(relax_w_.data(), host.w, nodes);
     upload(relax_keep_.data(), host.keep, std::size_t(host.nx));
     RelaxationTable table = host;
     table.u = relax_u_.data();
-    table.w = relax_w_.data();
     table.keep = relax_keep_.data();
     relaxation_kernel<<<blocks_for(count_ - boundary_count_), kBlock>>>(
-        boundary_count_, count_, table, state_.x.data(), state_.z.data(), state_.vx.data(), state_.vz.data());
+        boundary_count_, count_, table, state_.x.data(), state_.z.data(), state_.vx.data());
     check(cudaGetLastError(), "relaxation");
   }
 
@@ -567,7 +564,7 @@ class CudaStepper final : public DeviceStepper {
   DeviceArray<int> neighbours_, keep_, cell_, cell_sorted_, index_, sorted_, fluid_order_, cell_start_,
       cell_histogram_, selected_;
   DeviceArray<double> ghost_dx_, ghost_dz_;
-  DeviceArray<double> relax_u_, relax_w_, relax_keep_;  // this step's relaxation table
+  DeviceArray<double> relax_u_, relax_keep_;  // this step's relaxation table
   DeviceArray<DampingZone> zones_;
   DeviceArray<unsigned char> temporary_;
   DeviceArray<StepReductions> reductions_device_;

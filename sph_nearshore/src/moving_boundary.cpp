@@ -71,40 +71,37 @@ std::string format_number(double value) {
 }
 
 // The relaxation zone's target (moving_boundary.hpp step 6): per MB row and
-// record the row velocity with its mean (steps 1-2) and the file's w there;
+// record the row velocity with its mean (steps 1-2);
 // node x_k at SPH time t reads the record at t - (x_k - x_outer) / c on the
 // MB's shifted clock (the file at t + (x_h - x_k) / c), linear in time.
 class BoundaryFileTarget final : public RelaxationTarget {
  public:
-  BoundaryFileTarget(RelaxationGeometry geometry, std::vector<double> time, std::vector<double> u,
-                     std::vector<double> w, double celerity, double ramp_duration)
+  BoundaryFileTarget(RelaxationGeometry geometry, std::vector<double> time, std::vector<double> u, double celerity,
+                     double ramp_duration)
       : geometry_(geometry),
         time_(std::move(time)),
         u_(std::move(u)),
-        w_(std::move(w)),
         celerity_(celerity),
         ramp_duration_(ramp_duration) {}
 
   const RelaxationGeometry& geometry() const override { return geometry_; }
 
-  void evaluate(double t, double* u, double* w) const override {
+  void evaluate(double t, double* u) const override {
     const int nx = geometry_.nx, nz = geometry_.nz;
     const double dx = geometry_.dx(), factor = ramp_factor(t, ramp_duration_);
     for (int k = 0; k < nx; ++k) {
       const double s = std::clamp(t - k * dx / celerity_, time_.front(), time_.back());
       const boundary::TimeInterval at = boundary::locate_time(time_, s);
       const double* u0 = &u_[at.index * nz];
-      const double* w0 = &w_[at.index * nz];
       for (int m = 0; m < nz; ++m) {
         u[m * nx + k] = factor * ((1.0 - at.weight) * u0[m] + at.weight * u0[nz + m]);
-        w[m * nx + k] = factor * ((1.0 - at.weight) * w0[m] + at.weight * w0[nz + m]);
       }
     }
   }
 
  private:
   RelaxationGeometry geometry_;
-  std::vector<double> time_, u_, w_;  // u_, w_: [record * nz + row]
+  std::vector<double> time_, u_;  // u_: [record * nz + row]
   double celerity_, ramp_duration_;
 };
 
@@ -179,7 +176,7 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
         options_.celerity > 0.0
             ? options_.celerity
             : omega / dispersion_wavenumber(omega, station_depth_, header.provenance.gravity);
-    if (options_.relaxation_time <= 0.0) options_.relaxation_time = 0.1 / omega;
+    if (options_.relaxation_time <= 0.0) options_.relaxation_time = 2.0 * kPi / omega / 1000.0;
     shift = relaxation_length / relaxation_celerity_;
     if (start + shift >= data.time.back()) {
       throw InputError(input_message(file, "time",
@@ -275,23 +272,8 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     smooth = raw;
   }
 
-  // 6. (second part) The zone's target: these rows' velocities with their mean,
-  // and the file's w linear in z between the interfaces of the mapping.
+  // 6. (second part) The zone's target: these rows' velocities with their mean.
   if (relaxation_length > 0.0) {
-    std::vector<double> w(records * levels);
-    for (std::size_t n = 0; n < records; ++n) {
-      const double* wn = &data.w[data.interface_index(n, options_.station, 0)];
-      const double* interfaces = options_.mapping == LayerMapping::sigma
-                                     ? &data.z_interface[data.interface_index(n, options_.station, 0)]
-                                     : still_interfaces.data();
-      for (std::size_t j = 0; j < levels; ++j) {
-        const double z = std::clamp(level_z_[j], interfaces[0], interfaces[layers]);
-        const std::size_t k = layer_containing(interfaces, layers, z);
-        const double span = interfaces[k + 1] - interfaces[k];
-        const double a = span > 0.0 ? (z - interfaces[k]) / span : 0.0;
-        w[n * levels + j] = (1.0 - a) * wn[k] + a * wn[k + 1];
-      }
-    }
     RelaxationGeometry geometry;
     geometry.x_outer = station_x_ - relaxation_length;
     geometry.x_inner = station_x_;
@@ -301,8 +283,8 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     geometry.dz = dz;
     geometry.time_scale = options_.relaxation_time;
     if (levels < 2) throw InputError(input_message(file, "eta", "a column of at least two rows for the zone"));
-    relaxation_target_ = std::make_unique<BoundaryFileTarget>(geometry, file_time, smooth, std::move(w),
-                                                              relaxation_celerity_, options_.ramp_duration);
+    relaxation_target_ = std::make_unique<BoundaryFileTarget>(geometry, file_time, smooth, relaxation_celerity_,
+                                                              options_.ramp_duration);
   }
 
   // 3. Drift removal, per row, on the whole record (the filter may look before SPH time 0).

@@ -295,9 +295,8 @@ RelaxationTable Solver::relaxation_table(double t, double dt) {
   const RelaxationGeometry& g = scene_.relaxation->geometry();
   const std::size_t nodes = static_cast<std::size_t>(g.nx) * g.nz;
   relax_u_.resize(nodes);
-  relax_w_.resize(nodes);
   relax_keep_.resize(g.nx);
-  scene_.relaxation->evaluate(t, relax_u_.data(), relax_w_.data());
+  scene_.relaxation->evaluate(t, relax_u_.data());
   // keep = exp(-w dt / tau), the exact relaxation over the step (relaxation_zone.hpp).
   for (int k = 0; k < g.nx; ++k)
     relax_keep_[k] = std::exp(-relaxation_weight(1.0 - double(k) / (g.nx - 1)) * dt / g.time_scale);
@@ -310,7 +309,6 @@ RelaxationTable Solver::relaxation_table(double t, double dt) {
   table.nx = g.nx;
   table.nz = g.nz;
   table.u = relax_u_.data();
-  table.w = relax_w_.data();
   table.keep = relax_keep_.data();
   return table;
 }
@@ -318,7 +316,7 @@ RelaxationTable Solver::relaxation_table(double t, double dt) {
 void Solver::relax(const RelaxationTable& table) {
   const int n = particle_count();
 #pragma omp parallel for schedule(static)
-  for (int i = boundary_count(); i < n; ++i) relax_velocity(table, p_.x[i], p_.z[i], p_.vx[i], p_.vz[i]);
+  for (int i = boundary_count(); i < n; ++i) relax_velocity(table, p_.x[i], p_.z[i], p_.vx[i]);
 }
 
 // The state at t^n is kept in x0_ ... rho0_ for the corrector.

@@ -1,11 +1,12 @@
-# Tests of the coupling (issue 5): the moving boundary on synthetic boundary
-# data, then the hybrid flat flume against the propagator's full-flume run
-# (cases/flat_flume; runs both executables, so they must be built).
+# Tests of the coupling (issue 5): the moving boundary and its relaxation zone
+# on synthetic boundary data (and a small SPH flume), then the hybrid flat
+# flume against the propagator's full-flume run (cases/flat_flume; runs both
+# executables, so they must be built).
 hycoast_add_gtest(coupling_moving_boundary_tests
   LABELS coupling
   SOURCES test_moving_boundary.cpp
   LIBRARIES hycoast_sph
-  TIMEOUT 60)
+  TIMEOUT 120)  # two SPH flumes of the relaxation zone (about 10 s of CPU) beside the unit tests
 add_dependencies(coupling_moving_boundary_tests sph_nearshore)  # the command-line bad-input test
 
 # Also labelled `cases`: it runs the scene's own case files (cases/flat_flume).

@@ -44,8 +44,8 @@
 //     bed is checked flat there); the mean current (the return flow below the
 //     trough) does not depend on x and is carried exactly. The target is the
 //     row velocity of steps 1-2 (layer mapping and vertical smoothing, on the
-//     MB's own rows) with the mean kept, ramped as step 5; w is the file's w,
-//     linear in z between the interfaces that the mapping uses.
+//     MB's own rows) with the mean kept, ramped as step 5. Only u is relaxed:
+//     w is left to the SPH's continuity (relaxation_zone.hpp says why).
 // The result is one value per record and level; between records the velocity
 // is linear in time (the file's own time interpolation), and the displacement
 // is the exact integral of that piecewise-linear velocity, from precomputed
@@ -114,10 +114,11 @@ struct MovingBoundaryOptions {
   bool sample_at_face = false;
   // Relaxation zone in front of the column (step 6): its length W (m; 0: none,
   // the column's face at the station as always), the relaxation time tau where
-  // the weight is 1 (s; negative: 0.1 / omega at the mean zero-crossing
-  // period, so a wave-frequency target is followed within 0.5 % in amplitude
-  // there), and the celerity of the shift (m/s; negative: the linear phase
-  // speed at that period and the station depth).
+  // the weight is 1 (s; negative: T/1000, T the mean zero-crossing period
+  // after the time offset: a few SPH steps, the strength of Jacobsen et al.'s
+  // per-step blend, under which the zone's mean current saturates in the lab
+  // flume test, relaxation_zone.hpp), and the celerity of the shift (m/s;
+  // negative: the linear phase speed at T and the station depth).
   double relaxation_length = 0.0;
   double relaxation_time = -1.0;
   double celerity = -1.0;

@@ -194,7 +194,7 @@ class Solver : private StepStages {
   SolverCounters counters_;
   bool fresh_ = false;  // cell list and pressures match the positions
   std::vector<double> motion_x_, motion_z_, motion_vx_, motion_vz_;
-  std::vector<double> relax_u_, relax_w_, relax_keep_;  // this step's relaxation table
+  std::vector<double> relax_u_, relax_keep_;  // this step's relaxation table
   std::unique_ptr<DeviceStepper> device_;  // null: the OpenMP loops
   mutable bool host_stale_ = false;        // p_ behind the device state
 };
