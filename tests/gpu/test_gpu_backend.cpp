@@ -30,12 +30,14 @@
 #include <string>
 #include <vector>
 
+#include "hycoast/boundary_file.hpp"
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/backend.hpp"
 #include "hycoast/sph/case_setup.hpp"
 #include "hycoast/sph/gauges.hpp"
 #include "hycoast/sph/solver.hpp"
+#include "synthetic_boundary.hpp"
 
 using namespace hycoast::sph;
 
@@ -280,6 +282,31 @@ INSTANTIATE_TEST_SUITE_P(Backends, EveryBackend,
 TEST(CpuCudaAgreement, StillWater) { expect_same("still water", kStillWater); }
 TEST(CpuCudaAgreement, DamBreakWithOutflowAndReordering) { expect_same("dam break", kDamBreak); }
 TEST(CpuCudaAgreement, PistonAndDampingZone) { expect_same("piston", kPiston); }
+
+// The coupling's moving boundary with a relaxation zone in front of it
+// (moving_boundary.hpp, relaxation_zone.hpp; mDBC): the MB's rows and the
+// zone's target table are evaluated on the host and uploaded every step, the
+// same relax_velocity runs on both. The boundary file is synthetic (a linear
+// wave on a sheared mean current, tests/common/synthetic_boundary.hpp).
+std::string moving_boundary_case() {
+  hycoast_test::LinearWave wave;
+  wave.height = 0.02;
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/gpu";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/relaxation_zone.nc";
+  hycoast::boundary::write_file(file, hycoast_test::wave_on_current(wave, 4.0));
+  return "[simulation]\ndp = 0.04\nduration = 0.6\n[physics]\ncoefh = 1.5\nboundary = 'mdbc'\n"
+         "density_diffusion = 'none'\n[domain]\nx_min = 9.0\nx_max = 11.6\nleft_wall = false\n"
+         "wall_top = 0.2\n[seabed]\nz = -0.4\n[moving_boundary]\nfile = '" +
+         file +
+         "'\nrelaxation_length = 0.4\n[[fluid]]\nx_min = 9.6\nz_max = 0.0\n[[damping]]\nx_start = 11.0\n"
+         "x_end = 11.6\n[[gauge]]\nname = 'G'\nx = 10.2\n[[gauge]]\nname = 'U'\ntype = 'velocity'\n"
+         "x = 9.8\nz = -0.2\n";
+}
+TEST(CpuCudaAgreement, MovingBoundaryAndRelaxationZone) {
+  const std::string text = moving_boundary_case();
+  expect_same("moving boundary + relaxation zone", text.c_str());
+}
 
 // backend "cuda" on a machine without one: exit status 2, a message naming the
 // field, no output directory.
