@@ -406,7 +406,15 @@ TEST(MovingBoundaryCli, BadInputExitsTwoBeforeAnyParticleMoves) {
       {"outside", case_text(5.0, 10.5, -0.4), "station_x"},    // MB left of the domain
   };
   const std::string sph = std::string(HYCOAST_BINARY_DIR) + "/sph_nearshore/sph_nearshore";
-  for (const Case& c : cases) {
+  // With a relaxation zone the SPH bed must be flat over it (the target's
+  // progressive-wave shift): a slope 0.2 m behind the station is refused.
+  std::string zone_on_slope = case_text(5.0, 9.0, -0.4);
+  zone_on_slope.replace(zone_on_slope.find("z = -0.4"), 8, "points = [[9.0, -0.5], [9.8, -0.4], [13.0, -0.4]]");
+  zone_on_slope.replace(zone_on_slope.find("file = 'b.nc'"), 13, "file = 'b.nc'\nrelaxation_length = 0.6");
+  const std::vector<Case> zone_cases{{"zone_bed", zone_on_slope, "relaxation_length"}};
+  auto all_cases = cases;
+  all_cases.insert(all_cases.end(), zone_cases.begin(), zone_cases.end());
+  for (const Case& c : all_cases) {
     std::ofstream(dir + "/" + c.name + ".toml") << c.text;
     const std::string out = dir + "/out_" + c.name;
     const std::string log = dir + "/" + c.name + ".log";
