@@ -8,6 +8,10 @@
 #   make compare    wave_analysis metrics (out/metrics_dpDP.json), out/compare_dpDP.png and
 #                   out/velocity_dpDP.csv (crest/trough velocity at the MB and 1 L in)
 #   make all        the three in order
+#   make relaxation the same case with the MB 3 m behind x_h and a relaxation zone
+#                   up to x_h (session 7; sph.toml through RELAXATION_SED) into
+#                   OUT/relaxation_dpDP/, then the comparison, written as
+#                   OUT/*_relaxation_dpDP.*
 # Variables: those of ../scene.mk (BUILD, PYTHON, DP, THREADS, BACKEND, OUT,
 # CHECKPOINT_AFTER: `make CHECKPOINT_AFTER=540 DP=0.02`, run again, resumes).
 DP ?= 0.04
@@ -18,14 +22,29 @@ SHIFT := 6.0
 WINDOW := 34.0 42.5
 VARIABLE := column_mass_elevation
 RUN = $(OUT)/sph_dp$(DP)
+TAG = dp$(DP)
+LABEL = SPH dp = $(DP) m
 include ../scene.mk
 
 compare: $(RUN)/gauges_elevation.nc
 	$(ANALYSIS) $< $(OUT)/reference_gauges.nc --variable $(VARIABLE) --reference-variable eta \
-	  --shift $(SHIFT) --window $(WINDOW) --period 4.25 > $(OUT)/metrics_dp$(DP).json
-	@cat $(OUT)/metrics_dp$(DP).json
+	  --shift $(SHIFT) --window $(WINDOW) --period 4.25 > $(OUT)/metrics_$(TAG).json
+	@cat $(OUT)/metrics_$(TAG).json
 	$(PYTHON) ../../scripts/coupling_compare.py --reference $(OUT)/reference_gauges.nc \
-	  --model $< --label "SPH dp = $(DP) m" --metrics $(OUT)/metrics_dp$(DP).json --variable $(VARIABLE) \
-	  --shift $(SHIFT) --window $(WINDOW) --output $(OUT)/compare_dp$(DP).png \
+	  --model $< --label "$(LABEL)" --metrics $(OUT)/metrics_$(TAG).json --variable $(VARIABLE) \
+	  --shift $(SHIFT) --window $(WINDOW) --output $(OUT)/compare_$(TAG).png \
 	  --velocity-model $(RUN)/gauges_velocity.nc --velocity-reference $(OUT)/reference_velocity_mb.nc \
-	  --velocity-reference $(OUT)/reference_velocity_L1.nc --period 4.25 --velocity-csv $(OUT)/velocity_dp$(DP).csv
+	  --velocity-reference $(OUT)/reference_velocity_L1.nc --period 4.25 --velocity-csv $(OUT)/velocity_$(TAG).csv
+
+# The relaxation-zone variant of sph.toml (moving_boundary.hpp step 6): the
+# domain and the fluid start 3 m further back, the MB's face at x_h - 3 m.
+RELAXATION_SED = -e 's|^x_min = 19.58|x_min = 16.58|' -e 's|^x_min = 21.58|x_min = 18.58|' \
+  -e 's|^time_offset = 6.0|&\nrelaxation_length = 3.0|'
+.PHONY: relaxation
+relaxation: $(OUT)/relaxation_dp$(DP)/gauges_elevation.nc
+	$(MAKE) compare RUN=$(OUT)/relaxation_dp$(DP) TAG=relaxation_dp$(DP) LABEL="SPH dp = $(DP) m, relaxation zone"
+
+$(OUT)/relaxation_dp%/gauges_elevation.nc: sph.toml $(OUT)/boundary.nc $(SPH)
+	sed -e 's|^dp = .*|dp = $*|' -e 's|"out/|"|g' $(RELAXATION_SED) sph.toml > $(OUT)/relaxation_dp$*.toml
+	$(SPH) $(OUT)/relaxation_dp$*.toml -o $(OUT)/relaxation_dp$* $(SPH_FLAGS) \
+	  $(if $(wildcard $(OUT)/relaxation_dp$*/checkpoint.nc),--restart $(OUT)/relaxation_dp$*/checkpoint.nc)
