@@ -1,14 +1,17 @@
 // The moving boundary on synthetic boundary data built in memory: exact
 // displacement for velocities the file's linear time interpolation represents
 // exactly, the linear-theory velocity profile, bounded drift over 50 periods,
-// rows that never tear apart, the checks made before any particle moves, and
-// rows on the scene's (stretched) fluid rows.
+// rows that never tear apart, the checks made before any particle moves,
+// rows on the scene's (stretched) fluid rows, and the relaxation zone in front
+// of the MB (its target, its exact update, its checks, and an SPH flume where
+// it carries the file's mean current across x_h, which the closed MB cannot).
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -23,6 +26,9 @@
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/case_setup.hpp"
 #include "hycoast/sph/moving_boundary.hpp"
+#include "hycoast/sph/relaxation_zone.hpp"
+#include "hycoast/sph/solver.hpp"
+#include "synthetic_boundary.hpp"
 
 namespace {
 
@@ -33,36 +39,13 @@ using hycoast::sph::LayerMapping;
 using hycoast::sph::MovingBoundary;
 using hycoast::sph::MovingBoundaryOptions;
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kGravity = 9.81;
-
-// Layer-mean velocity of layer [z_low, z_high] at time t, given the surface elevation.
-using LayerVelocity = std::function<double(double t, double z_low, double z_high)>;
-
-// One station at x = 10 m, depth `depth`, K equal sigma layers, records every dt.
-BoundaryData make_data(double depth, int layers, double duration, double dt,
-                       const std::function<double(double)>& eta, const LayerVelocity& u) {
-  BoundaryData data;
-  data.header.stations = {{"mb", 10.0, 0.0, depth}};
-  for (int k = 0; k <= layers; ++k) data.header.sigma_interfaces.push_back(-1.0 + static_cast<double>(k) / layers);
-  data.header.bed_x = {0.0, 20.0};
-  data.header.bed_z = {-depth, -depth};
-  const int records = static_cast<int>(std::lround(duration / dt)) + 1;
-  for (int n = 0; n < records; ++n) {
-    const double t = n * dt;
-    const double e = eta(t);
-    data.time.push_back(t);
-    data.eta.push_back(e);
-    std::vector<double> z(layers + 1);
-    for (int k = 0; k <= layers; ++k) {
-      z[k] = hycoast::boundary::sigma_to_z(data.header.sigma_interfaces[k], e, depth);
-      data.z_interface.push_back(z[k]);
-      data.w.push_back(0.0);
-    }
-    for (int k = 0; k < layers; ++k) data.u.push_back(u(t, z[k], z[k + 1]));
-  }
-  return data;
-}
+using hycoast_test::kCurrent;
+using hycoast_test::kGravity;
+using hycoast_test::kPi;
+using hycoast_test::LinearWave;
+using hycoast_test::make_data;
+using hycoast_test::mean_current;
+using hycoast_test::wave_on_current;
 
 MovingBoundaryOptions options_for(double dp, double depth) {
   MovingBoundaryOptions options;
@@ -71,35 +54,6 @@ MovingBoundaryOptions options_for(double dp, double depth) {
   options.lowest_particle_z = -depth + 0.5 * dp;
   return options;
 }
-
-// Exact linear dispersion relation omega^2 = g k tanh(k d), by Newton.
-double wavenumber(double omega, double depth) {
-  double k = omega * omega / kGravity;
-  for (int i = 0; i < 50; ++i) {
-    const double f = kGravity * k * std::tanh(k * depth) - omega * omega;
-    const double df = kGravity * std::tanh(k * depth) + kGravity * k * depth / std::pow(std::cosh(k * depth), 2);
-    k -= f / df;
-  }
-  return k;
-}
-
-// A linear regular wave at the station (x = 0 phase): the lab flume of issue 5.
-struct LinearWave {
-  double depth = 0.4, height = 0.04, period = 1.5;
-  double omega() const { return 2.0 * kPi / period; }
-  double k() const { return wavenumber(omega(), depth); }
-  double eta(double t) const { return 0.5 * height * std::cos(omega() * t); }
-  // u(z, t) = a omega cosh(k(z + d)) / sinh(k d) cos(omega t)
-  double u(double t, double z) const {
-    return 0.5 * height * omega() * std::cosh(k() * (z + depth)) / std::sinh(k() * depth) * std::cos(omega() * t);
-  }
-  double layer_mean(double t, double z_low, double z_high) const {
-    const double kk = k();
-    return 0.5 * height * omega() / std::sinh(kk * depth) *
-           (std::sinh(kk * (z_high + depth)) - std::sinh(kk * (z_low + depth))) / (kk * (z_high - z_low)) *
-           std::cos(omega() * t);
-  }
-};
 
 // The linear wave's record (4 layers, 6 s every 0.05 s) with the provenance a
 // boundary file on disk needs: the tests that write one and read it back.
@@ -452,7 +406,15 @@ TEST(MovingBoundaryCli, BadInputExitsTwoBeforeAnyParticleMoves) {
       {"outside", case_text(5.0, 10.5, -0.4), "station_x"},    // MB left of the domain
   };
   const std::string sph = std::string(HYCOAST_BINARY_DIR) + "/sph_nearshore/sph_nearshore";
-  for (const Case& c : cases) {
+  // With a relaxation zone the SPH bed must be flat over it (the target's
+  // progressive-wave shift): a slope 0.2 m behind the station is refused.
+  std::string zone_on_slope = case_text(5.0, 9.0, -0.4);
+  zone_on_slope.replace(zone_on_slope.find("z = -0.4"), 8, "points = [[9.0, -0.5], [9.8, -0.4], [13.0, -0.4]]");
+  zone_on_slope.replace(zone_on_slope.find("file = 'b.nc'"), 13, "file = 'b.nc'\nrelaxation_length = 0.6");
+  const std::vector<Case> zone_cases{{"zone_bed", zone_on_slope, "relaxation_length"}};
+  auto all_cases = cases;
+  all_cases.insert(all_cases.end(), zone_cases.begin(), zone_cases.end());
+  for (const Case& c : all_cases) {
     std::ofstream(dir + "/" + c.name + ".toml") << c.text;
     const std::string out = dir + "/out_" + c.name;
     const std::string log = dir + "/" + c.name + ".log";
@@ -546,6 +508,225 @@ TEST(MovingBoundaryScene, RowsLieOnTheFluidRowsWhereTheDepthIsNoWholeNumberOfDp)
     ASSERT_EQ(x[i], mb_body->rest_x[i] + mb->displacement(row, t)) << "particle " << i;
     ASSERT_EQ(vx[i], mb->velocity(row, t));
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The relaxation zone (moving_boundary.hpp step 6, relaxation_zone.hpp).
+
+// The target is the file's row velocity with its mean kept, shifted in time
+// by (x_h - x) / c along the zone, c the linear phase speed at the record's
+// mean period; the MB at x_h - W samples the file at t + W/c.
+TEST(RelaxationZone, TargetIsTheShiftedFileVelocityWithItsMean) {
+  LinearWave wave;
+  wave.height = 0.02;
+  const double dp = 0.04, width = 0.4;
+  const BoundaryData data = wave_on_current(wave, 20.0);
+  auto options = options_for(dp, wave.depth);
+  options.relaxation_length = width;
+  MovingBoundary mb(data, options);
+  const double c = wave.omega() / wave.k();
+  EXPECT_NEAR(mb.relaxation_celerity(), c, 1e-3 * c);
+  EXPECT_NEAR(mb.face_x(), 10.0 - width, 1e-12);
+  EXPECT_NEAR(mb.end_time(), 20.0 - width / mb.relaxation_celerity(), 1e-9);
+  for (const auto& p : mb.rest_positions()) EXPECT_LT(p[0], 10.0 - width);
+
+  // The MB without the zone, drift kept: the row velocities at x_h that the target shifts.
+  auto plain = options_for(dp, wave.depth);
+  plain.drift = DriftRemoval::none;
+  const MovingBoundary at_station(data, plain);
+
+  auto target = mb.take_relaxation_target();
+  ASSERT_NE(target, nullptr);
+  EXPECT_EQ(mb.take_relaxation_target(), nullptr) << "handed over once";
+  const auto& g = target->geometry();
+  EXPECT_DOUBLE_EQ(g.x_outer, 10.0 - width);
+  EXPECT_DOUBLE_EQ(g.x_inner, 10.0);
+  EXPECT_EQ(g.nx, 11);
+  EXPECT_EQ(static_cast<std::size_t>(g.nz), mb.level_count());
+  EXPECT_NEAR(g.time_scale, wave.period / 1000.0, 1e-3 * wave.period / 1000.0);
+  std::vector<double> u(g.nx * g.nz);
+  double mean_error = 0.0;
+  const int samples = 300;
+  std::vector<double> mean(g.nz, 0.0);
+  for (int i = 0; i < samples; ++i) {
+    const double t = 5.0 + 4.0 * wave.period * i / samples;  // four whole periods
+    target->evaluate(t, u.data());
+    for (int k = 0; k < g.nx; ++k) {
+      const double x = g.x_outer + k * g.dx();
+      for (int m = 0; m < g.nz; ++m) {
+        ASSERT_NEAR(u[m * g.nx + k], at_station.velocity(m, t + (10.0 - x) / mb.relaxation_celerity()), 1e-12);
+      }
+    }
+    for (int m = 0; m < g.nz; ++m) mean[m] += u[m * g.nx] / samples;
+  }
+  // The mean over whole periods is the current (rows below the trough; the
+  // 8 layers and the vertical smoothing cost a few percent of U0).
+  for (int m = 0; m < g.nz; ++m) {
+    const double z = g.z0 + m * g.dz;
+    if (z > -wave.height) continue;
+    mean_error = std::max(mean_error, std::abs(mean[m] - mean_current(z, wave.depth)));
+  }
+  EXPECT_LT(mean_error, 0.1 * kCurrent);
+  // ... while the MB's own rows have zero mean (drift control): the zone carries what the MB cannot.
+  double mb_mean = 0.0;
+  for (int i = 0; i < samples; ++i) mb_mean += mb.velocity(0, 5.0 + 4.0 * wave.period * i / samples) / samples;
+  EXPECT_LT(std::abs(mb_mean), 0.1 * kCurrent);
+}
+
+// The update is the exact relaxation u_T + (u - u_T) exp(-w dt / tau) of the
+// horizontal velocity (the vertical one is left to continuity): two
+// half steps give one whole step at the table's nodes, so the result does
+// not depend on dt; between nodes the factor is linear in x (no exp per
+// particle, so the CPU and CUDA agree bit for bit), which leaves a
+// dependence of second order in dt: below 1e-3 of the change here.
+TEST(RelaxationZone, UpdateDoesNotDependOnTheStepSize) {
+  using hycoast::sph::RelaxationTable;
+  const double tau = 0.05, x_outer = 1.0, x_inner = 2.0;
+  const int nx = 5, nz = 3;
+  std::vector<double> u(nx * nz);
+  for (int m = 0; m < nz; ++m)
+    for (int k = 0; k < nx; ++k) u[m * nx + k] = 0.1 * k - 0.05 * m;
+  auto table_for = [&](double dt, std::vector<double>& keep) {
+    keep.resize(nx);
+    for (int k = 0; k < nx; ++k)
+      keep[k] = std::exp(-hycoast::sph::relaxation_weight(1.0 - double(k) / (nx - 1)) * dt / tau);
+    RelaxationTable t;
+    t.x_outer = x_outer;
+    t.x_inner = x_inner;
+    t.inverse_dx = (nx - 1) / (x_inner - x_outer);
+    t.z0 = -1.0;
+    t.inverse_dz = 2.0;
+    t.nx = nx;
+    t.nz = nz;
+    t.u = u.data();
+    t.keep = keep.data();
+    return t;
+  };
+  EXPECT_DOUBLE_EQ(hycoast::sph::relaxation_weight(1.0), 1.0);
+  EXPECT_DOUBLE_EQ(hycoast::sph::relaxation_weight(0.0), 0.0);
+  EXPECT_NEAR(hycoast::sph::relaxation_weight(0.5), 0.0538, 1e-4);  // Jacobsen et al. 2012 eq. 6
+  std::vector<double> keep_whole, keep_half;
+  const RelaxationTable whole = table_for(0.001, keep_whole), half = table_for(0.0005, keep_half);  // dt / tau 0.02, as in SPH
+  for (const double x : {0.5, 1.0, 1.25, 1.3, 1.75, 1.9, 1.999}) {
+    const bool node = x <= 1.0 || std::abs(x - 1.25) < 1e-12 || std::abs(x - 1.75) < 1e-12;
+    for (const double z : {-1.2, -0.8, -0.25, 0.3}) {
+      double vx1 = 0.4, vx2 = 0.4;
+      hycoast::sph::relax_velocity(whole, x, z, vx1);
+      hycoast::sph::relax_velocity(half, x, z, vx2);
+      hycoast::sph::relax_velocity(half, x, z, vx2);
+      EXPECT_NEAR(vx1, vx2, node ? 1e-14 : 1e-3 * std::abs(vx1 - 0.4)) << x << " " << z;
+      EXPECT_GT(std::abs(vx1 - 0.4), 0.0) << "the zone acts inside";
+    }
+  }
+  // At x_outer (weight 1) a long relaxation reaches the target; at and beyond x_inner nothing changes.
+  std::vector<double> keep_long;
+  const RelaxationTable long_step = table_for(100.0 * tau, keep_long);
+  double vx = 0.4;
+  hycoast::sph::relax_velocity(long_step, x_outer, -1.0, vx);
+  EXPECT_NEAR(vx, u[0], 1e-12);
+  vx = 0.4;
+  hycoast::sph::relax_velocity(long_step, x_inner, -1.0, vx);
+  EXPECT_EQ(vx, 0.4);
+}
+
+TEST(RelaxationZone, RefusesASlopingBedOrAShortRecordInTheZone) {
+  LinearWave wave;
+  const double dp = 0.04;
+  BoundaryData data = wave_on_current(wave, 10.0);
+  auto options = options_for(dp, wave.depth);
+  options.relaxation_length = 0.8;
+  // A slope starting inside the zone: the bed at x_h - W is 0.1 m deeper.
+  data.header.bed_x = {0.0, 9.0, 9.5, 20.0};
+  data.header.bed_z = {-0.5, -0.5, -0.4, -0.4};
+  expect_input_error([&] { MovingBoundary(data, options); }, "bed_z");
+  data.header.bed_x = {0.0, 20.0};
+  data.header.bed_z = {-0.4, -0.4};
+  EXPECT_NO_THROW(MovingBoundary(data, options));
+  // The record must cover the time offset plus W/c.
+  options.time_offset = 10.0 - 0.5 * 0.8 / (wave.omega() / wave.k());
+  expect_input_error([&] { MovingBoundary(data, options); }, "time");
+  options.time_offset = 5.0;
+  const MovingBoundary mb(data, options);
+  expect_input_error([&] { mb.check_against_domain(-0.4, 0.0, 40.0, 5.0); }, "time");
+}
+
+// The point of the zone, in SPH: a flat flume (d = 0.4 m, dp = d/10) driven
+// by the wave on the current, the zone one depth long (W = d, default tau =
+// T/1000). The closed MB's rows have zero mean velocity (drift control), so
+// without the zone the fluid in front of x_h has (nearly) no mean current;
+// with it, the fluid in the zone takes the file's mean and leaves x_h with
+// it. Mean of the Shepard-filtered velocity over the last period of 3 (T =
+// 1.5 s), at z = -0.2 d and -0.8 d (U = +-0.81 U0), in the middle of the zone
+// (x_h - W/2) and d/2 in front of x_h.
+struct ZoneRun {
+  std::vector<double> mean;        // m/s, at the probes of run_flume_on_current
+  double fluid_mass_change = 0;    // relative
+};
+
+const std::vector<double> kProbeX{9.8, 9.8, 10.2, 10.2}, kProbeZ{-0.08, -0.32, -0.08, -0.32};
+
+ZoneRun run_flume_on_current(double relaxation_length) {
+  LinearWave wave;
+  wave.height = 0.02;
+  const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/relaxation";
+  std::filesystem::create_directories(dir);
+  const std::string file = dir + "/current.nc";
+  hycoast::boundary::write_file(file, wave_on_current(wave, 8.0));
+  // The MB face at x_h - W = 9.6 m, the fluid from there (without the zone
+  // the MB stands at x_h and the fluid starts there); a damping zone at the far wall.
+  const double duration = 3.0 * wave.period;
+  std::ostringstream text;
+  text << "[simulation]\ndp = 0.04\nduration = " << duration << "\n[physics]\ncoefh = 1.5\nboundary = 'mdbc'\n"
+       << "density_diffusion = 'none'\nboundary_viscosity_factor = 0.0\n[domain]\nx_min = 9.0\nx_max = 11.6\n"
+       << "left_wall = false\nwall_top = 0.2\n[seabed]\nz = -0.4\n[moving_boundary]\nfile = '" << file << "'\n"
+       << "relaxation_length = " << relaxation_length << "\n[[fluid]]\nx_min = " << 10.0 - relaxation_length
+       << "\nz_max = 0.0\n[[damping]]\nx_start = 11.0\nx_end = 11.6\n";
+  const auto case_file = hycoast::CaseFile::from_string(text.str(), dir + "/current.toml");
+  hycoast::sph::CaseSetup setup = hycoast::sph::load_case(*case_file);
+  EXPECT_EQ(setup.scene.relaxation != nullptr, relaxation_length > 0.0);
+  hycoast::sph::Solver solver(std::move(setup.scene));
+  const double mass0 = solver.fluid_mass();
+  std::vector<hycoast::sph::PointSums> sums;
+  ZoneRun run;
+  run.mean.assign(kProbeX.size(), 0.0);
+  const double interval = 0.025;
+  int samples = 0;
+  for (double next = duration - wave.period; next <= duration + 1e-9; next += interval) {
+    while (solver.time() < next - 1e-12) solver.step(next - solver.time());
+    solver.sample_fluid(kProbeX, kProbeZ, sums);
+    for (std::size_t i = 0; i < sums.size(); ++i) run.mean[i] += sums[i].vx / sums[i].shepard;
+    ++samples;
+  }
+  for (double& m : run.mean) m /= samples;
+  run.fluid_mass_change = (solver.fluid_mass() - mass0) / mass0;
+  std::printf("W = %.2f m: %lld steps\n", relaxation_length, static_cast<long long>(solver.steps()));
+  return run;
+}
+
+TEST(RelaxationZoneFlume, FluidInTheZoneTakesTheFileMeanCurrent) {
+  const ZoneRun closed = run_flume_on_current(0.0);
+  const ZoneRun zone = run_flume_on_current(0.4);
+  for (std::size_t i = 0; i < kProbeX.size(); ++i) {
+    const double expected = mean_current(kProbeZ[i], 0.4);
+    std::printf("x %.2f z %+.2f: file %+.4f, closed MB %+.4f, zone %+.4f m/s\n", kProbeX[i], kProbeZ[i], expected,
+                closed.mean[i], zone.mean[i]);
+    RecordProperty("zone_mean_" + std::to_string(i), std::to_string(zone.mean[i]));
+    const double error = std::abs(zone.mean[i] - expected);
+    if (kProbeX[i] < 10.0) {
+      // In the zone's middle the probe's kernel (support 0.42 W) averages over
+      // weights 0.01-0.26: a blend of target and free flow. Measured 0.84-0.88 U.
+      EXPECT_LT(error, 0.25 * std::abs(expected)) << "in the zone, z " << kProbeZ[i];
+    } else {
+      // d/2 past the zone nothing forces the current any more and it starts to
+      // close; measured 0.69-0.81 U with the zone, under 0.03 U with the closed MB.
+      EXPECT_LT(error, 0.4 * std::abs(expected)) << "in front of x_h with the zone, z " << kProbeZ[i];
+      EXPECT_LT(std::abs(closed.mean[i]), 0.1 * std::abs(expected)) << "in front of the closed MB, z " << kProbeZ[i];
+    }
+  }
+  EXPECT_EQ(zone.fluid_mass_change, 0.0) << "the zone creates and deletes no particle";
 }
 
 }  // namespace
