@@ -209,7 +209,7 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   std::cout << "fluid particles behind the obstacle at the end: " << behind << " of " << fluid << "\n";
 
   expect_finite_tight_and_closed(w, solver, fluid, mass0);
-  EXPECT_GT(behind, fluid / 4) << "the jet overtops the obstacle";  // measured 516 of 1200
+  EXPECT_GT(behind, fluid / 4) << "the jet overtops the obstacle";  // measured 516 (dbc), 543 (mdbc) of 1200
   // Weak compressibility. The mean flow's density error is (U/c0)^2 / 2, 2 %
   // at the front speed U = 2 sqrt(gH) (c0 = 10 sqrt(gH)); an impact adds a
   // water hammer of rho0 c0 U, i.e. |rho/rho0 - 1| up to U/c0 for a short
@@ -231,20 +231,17 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   EXPECT_GT(w.min_time_step, estimate_dt / 3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
-                         [](const auto& info) { return info.param; });
-// mDBC fails the penetration check (run it with --gtest_also_run_disabled_tests):
-// fluid centres pass the wall face by more than dp/2, 115 particle-steps,
-// deepest 0.71 dp here (a thin film sliding down the right wall sits 0.45 dp
-// inside it, a fast sheet on the bed 0.47 dp); with the obstacle 0.075 m high
-// (its top then dp/2 off the lattice) particles went through all three layers
-// of the right wall, 2.9 dp, at the jet's impact (t = 0.69 s, rho 0.77 rho0,
-// moving outwards). Without the obstacle both types pass (mDBC deepest
-// 0.38 dp). Likely cause, not yet proven: where the film is thin its ghost
-// nodes find little fluid, the wall particles are clamped to rho0, so p_b = 0
-// and nothing pushes the film out (DBC's wall density rises as fluid comes
-// near). Enabled once the solver keeps mDBC walls tight.
-INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values("mdbc"),
+// Both boundary types keep every invariant. Before the mDBC wall rules of
+// modified_dbc.hpp (step 3), mDBC failed the penetration check here: 115
+// particle-steps past dp/2, deepest 0.71 dp (lone particles in tension drawn
+// into the obstacle's side, a thin jet driven into the right wall); with the
+// obstacle 0.075 m high (its top dp/2 off the lattice) 4026, through all three
+// layers of the right wall (2.9 dp) at the jet's impact (t = 0.66 s). Measured
+// now: deepest 0.19 dp, fastest particle 5.9 m/s, rho/rho0 in [0.77, 1.21]
+// (at 0.075 m: deepest 0.35 dp, but a lone particle sliding off the right
+// wall, torn from the jet at 0.74 rho0, expands further by continuity with
+// the wall it leaves and is removed below 0.7 rho0: one of 1200).
+INSTANTIATE_TEST_SUITE_P(Boundaries, SphImpactOvertopping, ::testing::Values("dbc", "mdbc"),
                          [](const auto& info) { return info.param; });
 
 // Steep waves from a piston break on a 1:3 slope, run up over its crest and
