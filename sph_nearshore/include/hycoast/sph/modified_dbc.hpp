@@ -30,51 +30,6 @@
 // As for DBC, rho_b >= rho0: a wall never pulls fluid towards it (without
 // this clamp, as in DualSPHysics' mDBC, the rebounding tongue pulled away
 // from the wall under tension and the first peak at H/60 rose to 14.4 rho g H).
-// 3. The pressure pair term of a fluid particle a and a wall particle b
-//    (modified_dbc_pair_pressure_term, called by Interaction's fluid sums):
-//    the wall density of steps 1-2 carries no memory of the flow and only
-//    sees what its ghost node sees, unlike DBC's, which rises by continuity
-//    as fluid comes near. Measured in the dam break overtopping a low
-//    structure (tests/sph/test_sph_robustness.cpp, dp = H/30), every fluid
-//    centre more than dp/2 inside a solid was one of two kinds:
-//    - a lone particle or thin film still in tension from the jet's break-up
-//      (rho_a 0.985 rho0, p_a = -4.3 kPa, no fluid neighbour) next to a wall
-//      whose ghost nodes found only that particle (sum V W 0.1): rho_b was
-//      clamped to rho0, p_b = 0, and the pair's P_a/rho_a^2 term alone pulled
-//      it in at 190 m/s2 (with DBC, which clamps the same way, the pull is the
-//      same but the wall density rises as the particle approaches);
-//    - a jet hitting the wall at 1.7-3.3 m/s, where the ghost node, dp/2 to
-//      2.5 dp in front of the wall and in a thin or partly filled support
-//      (sum V W 0.3-0.7), gave rho_b 1.03-1.07 rho0 while the impinging
-//      particle had 1.07-1.17 rho0: the wall pushed back with a fraction of
-//      the fluid's own pressure, and the particle went through the first
-//      layer (with a 0.075 m obstacle on through all three, 2.9 dp, where
-//      the deeper layers' ghost nodes see nothing of it).
-//    Two wall rules:
-//    - the wall answers particle a with at least a's own pressure carried to
-//      the wall particle by the wall condition of step 2 (Adami et al. 2012
-//      eq. 27, anchored at a instead of at the ghost node: the mirror-particle
-//      picture of a wall, in which the fluid beyond it mirrors the fluid
-//      before it; Colagrossi & Landrini 2003, J. Comput. Phys. 191; Marrone
-//      et al. 2011, Comput. Methods Appl. Mech. Engrg. 200, whose fixed ghost
-//      particles mDBC's boundary particles are):
-//        P_b = max(p_b, p_a + rho0 g . (r_b - r_a));
-//      in still water and along a wall both are the hydrostatic pressure at
-//      r_b; where the ghost interpolation misses a thin film or the
-//      stagnation rise of an impact (the pressure peaks at the wall), a's
-//      own pressure holds it off, as DBC's continuity does;
-//    - the pair never pulls: P_a/rho_a^2 + P_b/rho_b^2 >= 0, the rule of the
-//      clamp above carried to the pair (fluid in tension next to a wall
-//      separates from it, by cavitation or air entry in the flume, instead
-//      of being drawn into it).
-//    With both, no fluid centre passes dp/2 into a solid in that dam break
-//    (deepest 0.19 dp with the obstacle 0.08 m high, 0.35 dp at 0.075 m),
-//    and the fastest particle is no faster than before (5.9 m/s). The
-//    carried pressure alone leaves 38 particle-steps up to 0.58 dp deep at
-//    0.075 m, all of them particles in tension; the pull rule alone 339 up
-//    to 0.63 dp. Dropping the fluid's tension from the wall pair altogether
-//    (p_a -> max(p_a, 0)) instead of the pull rule threw a particle off the
-//    impact at the right wall at 10 m/s (0.59 c0).
 #pragma once
 
 #include <cmath>
@@ -162,18 +117,6 @@ HOST_DEVICE real modified_dbc_density(const Kernel& kernel, const ParticleView& 
   const real c = wall.eos.local_sound_speed(rho_g);
   const real step = rho0 * (wall.gravity_x * real(bx - gx) + wall.gravity_z * real(bz - gz));
   return clamp_boundary_density(rho_g + step / (c * c), rho0);
-}
-
-// P_a/rho_a^2 + P_b/rho_b^2 of a fluid particle a and an mDBC wall particle b
-// in the momentum equation (seed paper eq. 7), by the wall rules of step 3;
-// `pressure_term_a` = p_a / rho_a^2 (the fluid sums hold it), `hydrostatic_step`
-// = rho0 g . (r_b - r_a), Pa.
-HOST_DEVICE inline real modified_dbc_pair_pressure_term(real pressure_a, real pressure_term_a, real pressure_b,
-                                                        real inverse_density_b, real hydrostatic_step) {
-  const real carried = pressure_a + hydrostatic_step;
-  const real wall = pressure_b > carried ? pressure_b : carried;
-  const real terms = pressure_term_a + wall * inverse_density_b * inverse_density_b;
-  return terms > real(0) ? terms : real(0);
 }
 
 }  // namespace hycoast::sph
