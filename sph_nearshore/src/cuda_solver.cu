@@ -166,11 +166,11 @@ __global__ void gather_kernel(int boundary_count, int count, const int* fluid_or
 template <class Kernel>
 __global__ void modified_dbc_kernel(Kernel kernel, ParticleView p, CellGridView grid,
                                     const double* ghost_dx, const double* ghost_dz,
-                                    ModifiedDbcWall wall, real* density) {
+                                    ModifiedDbcWall wall, real* density, unsigned char* ghost_resolved) {
   const int b = blockIdx.x * blockDim.x + threadIdx.x;
   if (b >= p.boundary_count) return;
   density[b] = modified_dbc_density(kernel, p, grid, p.x[b], p.z[b], p.x[b] + ghost_dx[b],
-                                    p.z[b] + ghost_dz[b], wall);
+                                    p.z[b] + ghost_dz[b], wall, ghost_resolved + b);
 }
 
 __global__ void pressure_kernel(TaitEquationOfState eos, int count, const real* density, real* pressure) {
@@ -293,6 +293,7 @@ class CudaStepper final : public DeviceStepper {
       ghost_dz_.resize(boundary_count_);
       upload(ghost_dx_.data(), scene.ghost_dx.data(), boundary_count_);
       upload(ghost_dz_.data(), scene.ghost_dz.data(), boundary_count_);
+      ghost_resolved_.resize(boundary_count_);
     }
     reductions_device_.resize(1);
     check(cudaMallocHost(&reductions_host_, sizeof(StepReductions)), "cudaMallocHost");
@@ -374,7 +375,8 @@ class CudaStepper final : public DeviceStepper {
       with_kernel(physics_, smoothing_length_, [&](const auto& kernel) {
         modified_dbc_kernel<<<blocks_for(boundary_count_), kBlock>>>(kernel, p, g, ghost_dx_.data(),
                                                                       ghost_dz_.data(), wall,
-                                                                      state_.density.data());
+                                                                      state_.density.data(),
+                                                                      ghost_resolved_.data());
       });
       check(cudaGetLastError(), "mDBC");
     }
@@ -454,6 +456,9 @@ class CudaStepper final : public DeviceStepper {
     v.vz = state_.vz.data();
     v.density = state_.density.data();
     v.pressure = pressure_.data();
+    v.ghost_resolved = boundary_count_ > 0 && physics_.boundary == BoundaryType::kModifiedDynamic
+                           ? ghost_resolved_.data()
+                           : nullptr;
     return v;
   }
   CellGridView grid_view() {
@@ -538,6 +543,7 @@ class CudaStepper final : public DeviceStepper {
   DeviceArray<int> neighbours_, keep_, cell_, cell_sorted_, index_, sorted_, fluid_order_, cell_start_,
       cell_histogram_, selected_;
   DeviceArray<double> ghost_dx_, ghost_dz_;
+  DeviceArray<unsigned char> ghost_resolved_;  // mDBC: ParticleView::ghost_resolved
   DeviceArray<DampingZone> zones_;
   DeviceArray<unsigned char> temporary_;
   DeviceArray<StepReductions> reductions_device_;

@@ -82,6 +82,7 @@ Solver::Solver(Scene scene, ComputeBackend backend) : scene_(std::move(scene)) {
   drho_.resize(n);
   viscous_rate_.resize(n);
   neighbours_.resize(n);
+  if (ph.boundary == BoundaryType::kModifiedDynamic) ghost_resolved_.assign(scene_.boundary_count, 0);
   update_bodies(0.0);
   if (backend == ComputeBackend::kCuda)
     device_ = make_cuda_stepper(scene_, p_, cells_.view(), smoothing_length_, mass_);
@@ -137,6 +138,7 @@ ParticleView Solver::particle_view() const {
   v.vz = p_.vz.data();
   v.density = p_.density.data();
   v.pressure = p_.pressure.data();
+  v.ghost_resolved = ghost_resolved_.empty() ? nullptr : ghost_resolved_.data();
   return v;
 }
 
@@ -168,13 +170,14 @@ void Solver::update_modified_dbc() {
   const ModifiedDbcWall wall = ModifiedDbcWall::make(scene_.physics, scene_.sound_speed);
   const int nb = boundary_count();
   real* density = p_.density.data();
+  unsigned char* resolved = ghost_resolved_.data();
   const double* gdx = scene_.ghost_dx.data();
   const double* gdz = scene_.ghost_dz.data();
   with_kernel(scene_.physics, smoothing_length_, [&](const auto& kernel) {
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < nb; ++b)
       density[b] = modified_dbc_density(kernel, view, grid, view.x[b], view.z[b], view.x[b] + gdx[b],
-                                        view.z[b] + gdz[b], wall);
+                                        view.z[b] + gdz[b], wall, resolved + b);
   });
 }
 

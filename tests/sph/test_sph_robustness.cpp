@@ -234,12 +234,9 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
 INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
                          [](const auto& info) { return info.param; });
 // mDBC fails the penetration check (run it with --gtest_also_run_disabled_tests):
-// 115 particle-steps past dp/2, deepest 0.71 dp; with the obstacle 0.075 m
-// high (its top dp/2 off the lattice) 4026, through all three layers of the
-// right wall (2.9 dp) at the jet's impact (t = 0.66 s). Without the obstacle
-// both types pass (mDBC deepest 0.38 dp). The cause, measured (the pair
+// 17 particle-steps past dp/2, deepest 0.54 dp. The cause, measured (the pair
 // forces of every penetrating particle split into its own pressure term, the
-// wall's, and the fluid's; modified_dbc.hpp has no memory of the flow):
+// wall's, and the fluid's; the mDBC wall density has no memory of the flow):
 // - lone particles or thin films still in tension from the jet's break-up
 //   (0.985 rho0, p_a = -4.3 kPa, no fluid neighbour) beside a wall whose
 //   ghost nodes see only them (sum V W 0.1): rho_b is clamped to rho0, p_b = 0,
@@ -250,13 +247,16 @@ INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
 //   of the fluid's own pressure, and the particle passes the first layer;
 //   behind it the deeper layers' ghost nodes see nothing of it.
 // DBC holds because its wall density rises by continuity as fluid comes near.
-// Tried and not kept (numbers in the session report): the wall answering a
-// fluid particle with at least its own pressure carried hydrostatically,
-// max(p_b, p_a + rho0 g.(r_b - r_a)), passes here (deepest 0.41 dp) but
-// drives the flat flume's waves unstable (no density diffusion there); the
-// same only for approaching pairs passes here and at 0.075 m but damps the
-// flat flume's waves by 13-32 %; the ghost velocity mirrored into the wall
-// particles makes penetration worse (11811 particle-steps, 8.8 dp).
+// The wall rule of modified_dbc.hpp (step 3) answers a fluid particle with
+// its own pressure where the ghost node is not resolved: before it 115
+// particle-steps, deepest 0.71 dp. What remains are jets at resolved ghost
+// nodes (sum V W 0.45-0.59, rho_b 1.03-1.05 against 1.06-1.10 rho0). With
+// the obstacle 0.075 m high (its top dp/2 off the lattice) the rule changes
+// nothing: 4068 particle-steps (4026 before), through all three layers of the
+// right wall (2.9 dp) at the jet's impact in the corner (t = 0.66 s), where
+// the ghost nodes are resolved. The variants tried for those are in
+// modified_dbc.hpp. Without the obstacle both types pass (mDBC deepest
+// 0.38 dp before the rule).
 INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values("mdbc"),
                          [](const auto& info) { return info.param; });
 

@@ -9,10 +9,16 @@
 // its position is fixed or prescribed, its pressure follows from its density
 // through the same equation of state and repels the fluid.
 //
+// Under mDBC (kModifiedDbc) the pressure term of a fluid-wall pair follows the
+// wall rule of modified_dbc.hpp (step 3) where the wall particle's ghost node
+// had too little fluid for a first-order interpolation: the wall answers at
+// least the fluid particle's own pressure carried to it hydrostatically.
+//
 // Each particle gathers its own sums (no scatter, no atomics): the result is
 // bit-identical for any thread count and on the GPU (one thread per particle).
 // The template parameters are the effects a case enables; a disabled one
-// (NoDensityDiffusion, kBoundaryViscosity = false) leaves no branch behind.
+// (NoDensityDiffusion, kBoundaryViscosity = false, kModifiedDbc = false)
+// leaves no branch behind.
 #pragma once
 
 #include <cmath>
@@ -22,13 +28,14 @@
 #include "hycoast/sph/equation_of_state.hpp"
 #include "hycoast/sph/host_device.hpp"
 #include "hycoast/sph/kernels.hpp"
+#include "hycoast/sph/modified_dbc.hpp"
 #include "hycoast/sph/pair.hpp"
 #include "hycoast/sph/particle_view.hpp"
 #include "hycoast/sph/viscosity.hpp"
 
 namespace hycoast::sph {
 
-template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity>
+template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity, bool kModifiedDbc>
 struct Interaction {
   Kernel kernel;
   Viscosity viscosity;
@@ -44,7 +51,7 @@ struct Interaction {
     const ParticleView& p;
     int a;
     position_t xa, za;
-    real vxa, vza, rhoa, pressure_term_a, sound_a;
+    real vxa, vza, rhoa, pressure_a, pressure_term_a, sound_a;
     real support2;
     real ax = 0, az = 0, drho = 0, viscous_rate = 0;
     int neighbours = 0;
@@ -65,10 +72,15 @@ struct Interaction {
       pair.inverse_density_b = real(1) / rhob;
       const real sound_b = in.eos.local_sound_speed(rhob);
       const real m = p.mass;
-      // Pressure gradient, eq. (7).
-      const real pressure =
-          -m * (pressure_term_a + p.pressure[b] * pair.inverse_density_b * pair.inverse_density_b) *
-          pair.gradient_factor;
+      // Pressure gradient, eq. (7); a wall particle of mDBC whose ghost node
+      // could not be interpolated to first order by its wall rule.
+      const real pressure_terms =
+          kModifiedDbc && !p.is_fluid(b) && !p.ghost_resolved[b]
+              ? modified_dbc_pair_pressure_term(
+                    pressure_a, pressure_term_a, p.pressure[b], pair.inverse_density_b,
+                    -in.eos.reference_density * (in.gravity_x * pair.dx + in.gravity_z * pair.dz))
+              : pressure_term_a + p.pressure[b] * pair.inverse_density_b * pair.inverse_density_b;
+      const real pressure = -m * pressure_terms * pair.gradient_factor;
       ax += pressure * pair.dx;
       az += pressure * pair.dz;
       const real vr = pair.velocity_dot_distance();
@@ -112,7 +124,7 @@ struct Interaction {
     const real support = kernel.support_radius();
     if (p.is_fluid(a)) {
       const real rhoa = p.density[a];
-      FluidSums sums{*this, p, a, p.x[a], p.z[a], p.vx[a], p.vz[a], rhoa,
+      FluidSums sums{*this, p, a, p.x[a], p.z[a], p.vx[a], p.vz[a], rhoa, p.pressure[a],
                      p.pressure[a] / (rhoa * rhoa), eos.local_sound_speed(rhoa), support * support};
       grid.for_each_neighbour(p.x[a], p.z[a], sums);
       out.ax[a] = sums.ax + gravity_x;

@@ -11,10 +11,10 @@
 
 namespace hycoast::sph {
 
-template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity>
-Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity> make_interaction(
+template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity, bool kModifiedDbc>
+Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc> make_interaction(
     const PhysicsOptions& physics, double smoothing_length, double sound_speed) {
-  Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity> in;
+  Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc> in;
   const real h = real(smoothing_length);
   const real eta2 = real(0.01) * h * h;
   in.kernel = Kernel::make(h);
@@ -38,12 +38,19 @@ Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity> make_interaction(
 }
 
 namespace detail {
+template <class K, class V, class D, bool BV, class F>
+void with_boundary_type(const PhysicsOptions& physics, double h, double c0, F&& f) {
+  if (physics.boundary == BoundaryType::kModifiedDynamic)
+    f(make_interaction<K, V, D, BV, true>(physics, h, c0));
+  else
+    f(make_interaction<K, V, D, BV, false>(physics, h, c0));
+}
 template <class K, class V, class D, class F>
 void with_boundary_viscosity(const PhysicsOptions& physics, double h, double c0, F&& f) {
   if (physics.boundary_viscosity_factor != 0.0)
-    f(make_interaction<K, V, D, true>(physics, h, c0));
+    with_boundary_type<K, V, D, true>(physics, h, c0, std::forward<F>(f));
   else
-    f(make_interaction<K, V, D, false>(physics, h, c0));
+    with_boundary_type<K, V, D, false>(physics, h, c0, std::forward<F>(f));
 }
 template <class K, class V, class F>
 void with_diffusion(const PhysicsOptions& physics, double h, double c0, F&& f) {

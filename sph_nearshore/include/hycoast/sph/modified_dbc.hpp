@@ -30,6 +30,52 @@
 // As for DBC, rho_b >= rho0: a wall never pulls fluid towards it (without
 // this clamp, as in DualSPHysics' mDBC, the rebounding tongue pulled away
 // from the wall under tension and the first peak at H/60 rose to 14.4 rho g H).
+// 3. The pressure pair term of a fluid particle a and a wall particle b
+//    (modified_dbc_pair_pressure_term, called by Interaction's fluid sums):
+//    the wall density of steps 1-2 carries no memory of the flow and only
+//    sees what its ghost node sees, unlike DBC's, which rises by continuity
+//    as fluid comes near. Measured in the dam break overtopping a low
+//    structure (tests/sph/test_sph_robustness.cpp, dp = H/30), every fluid
+//    centre more than dp/2 inside a solid was one of two kinds:
+//    - a lone particle or thin film still in tension from the jet's break-up
+//      (rho_a 0.985 rho0, p_a = -4.3 kPa, no fluid neighbour) next to a wall
+//      whose ghost nodes found only that particle (sum V W 0.1): rho_b was
+//      clamped to rho0, p_b = 0, and the pair's P_a/rho_a^2 term alone pulled
+//      it in at 190 m/s2 (with DBC, which clamps the same way, the pull is the
+//      same but the wall density rises as the particle approaches);
+//    - a jet hitting the wall at 1.7-3.3 m/s, where the ghost node, dp/2 to
+//      2.5 dp in front of the wall and in a thin or partly filled support
+//      (sum V W 0.3-0.7), gave rho_b 1.03-1.07 rho0 while the impinging
+//      particle had 1.07-1.17 rho0: the wall pushed back with a fraction of
+//      the fluid's own pressure, and the particle went through the first
+//      layer (with a 0.075 m obstacle on through all three, 2.9 dp, where
+//      the deeper layers' ghost nodes see nothing of it).
+//    The wall rule, where the ghost node's fluid cannot support the
+//    first-order interpolation of step 1 (its Shepard or dry fallback, the
+//    first kind and thin jets): the wall answers particle a with at least a's
+//    own pressure carried to the wall particle by the wall condition of step 2
+//    (Adami et al. 2012 eq. 27, anchored at a instead of at the ghost node:
+//    the mirror-particle picture of a wall, in which the fluid beyond it
+//    mirrors the fluid before it; Colagrossi & Landrini 2003, J. Comput.
+//    Phys. 191; Marrone et al. 2011, Comput. Methods Appl. Mech. Engrg. 200,
+//    whose fixed ghost particles mDBC's boundary particles are):
+//      P_b = max(p_b, p_a + rho0 g . (r_b - r_a)).
+//    Where a is in tension the carried value is below p_b >= 0 and nothing
+//    changes. Where the ghost node is resolved, p_b stands: applied there as
+//    well, the rule held that dam break (deepest 0.41 dp) but fed the
+//    pressure noise of waves over the bed (the max of two noisy estimates is
+//    biased up, a one-sided stiffness): without density diffusion the flat
+//    flume's waves went unstable (164 particles lost, ARMAE 2.8 at one
+//    wavelength, tests/coupling/test_flat_flume.cpp); only for approaching
+//    pairs it held the dam break too but damped those waves by 13-32 %.
+//    Measured with the rule as it is: the flat flume unchanged (ARMAE
+//    0.035/0.046/0.072 at 1/2/3 wavelengths against 0.036/0.045/0.070), the
+//    dam break overtopping 17 particle-steps past dp/2, deepest 0.54 dp
+//    (before 115, 0.71 dp): the jets that remain hit the right wall where
+//    its ghost nodes are resolved (sum V W 0.45-0.59) but still read
+//    1.03-1.05 rho0 against the jet's 1.06-1.10 rho0; with the obstacle
+//    0.075 m high, the corner impact at resolved ghost nodes, unchanged
+//    (4068 particle-steps, 2.9 dp). Not solved.
 #pragma once
 
 #include <cmath>
@@ -86,13 +132,15 @@ struct GhostNodeSums {
 
 // The density of the ghost node at (gx, gz): first-order consistent where the
 // fluid around it supports it, Shepard otherwise, rho0 when dry (step 1 above).
+// `first_order` tells which it was.
 template <class Kernel>
 HOST_DEVICE real ghost_node_density(const Kernel& kernel, const ParticleView& p, const CellGridView& grid,
-                                    position_t gx, position_t gz, real reference_density) {
+                                    position_t gx, position_t gz, real reference_density, bool& first_order) {
   const real support = kernel.support_radius();
   GhostNodeSums<Kernel> s{kernel, p, gx, gz, support * support};
   grid.for_each_neighbour(gx, gz, s);
   const real (&a)[3][3] = s.a;
+  first_order = false;
   if (!(a[0][0] > real(0))) return reference_density;
   const real shepard = s.rhs[0] / a[0][0];
   // Cramer's rule for rho_g, the first unknown.
@@ -101,22 +149,38 @@ HOST_DEVICE real ghost_node_density(const Kernel& kernel, const ParticleView& p,
   const real c02 = a[1][0] * a[2][1] - a[1][1] * a[2][0];
   const real det = a[0][0] * c00 + a[0][1] * c01 + a[0][2] * c02;
   if (std::fabs(det) < real(1e-3)) return shepard;
+  first_order = true;
   const real* r = s.rhs;
   return (r[0] * c00 + a[0][1] * (a[1][2] * r[2] - r[1] * a[2][2]) + a[0][2] * (r[1] * a[2][1] - a[1][1] * r[2])) /
          det;
 }
 
-// The density of boundary particle (bx, bz) whose ghost node is (gx, gz).
+// The density of boundary particle (bx, bz) whose ghost node is (gx, gz);
+// `ghost_resolved` (if given) is set to 1 where the ghost node's density was
+// interpolated to first order (the pair rule of step 3 applies elsewhere).
 template <class Kernel>
 HOST_DEVICE real modified_dbc_density(const Kernel& kernel, const ParticleView& p, const CellGridView& grid,
                                       position_t bx, position_t bz, position_t gx, position_t gz,
-                                      const ModifiedDbcWall& wall) {
+                                      const ModifiedDbcWall& wall, unsigned char* ghost_resolved = nullptr) {
   const real rho0 = wall.eos.reference_density;
-  const real rho_g = ghost_node_density(kernel, p, grid, gx, gz, rho0);
+  bool first_order = false;
+  const real rho_g = ghost_node_density(kernel, p, grid, gx, gz, rho0, first_order);
+  if (ghost_resolved) *ghost_resolved = first_order ? 1 : 0;
   // The hydrostatic pressure step rho0 g . (r_b - r_g) as a density step (dp/drho = c^2 at rho_g).
   const real c = wall.eos.local_sound_speed(rho_g);
   const real step = rho0 * (wall.gravity_x * real(bx - gx) + wall.gravity_z * real(bz - gz));
   return clamp_boundary_density(rho_g + step / (c * c), rho0);
+}
+
+// P_a/rho_a^2 + P_b/rho_b^2 of a fluid particle a and an mDBC wall particle b
+// in the momentum equation (seed paper eq. 7), by the wall rule of step 3;
+// `pressure_term_a` = p_a / rho_a^2 (the fluid sums hold it), `hydrostatic_step`
+// = rho0 g . (r_b - r_a), Pa.
+HOST_DEVICE inline real modified_dbc_pair_pressure_term(real pressure_a, real pressure_term_a, real pressure_b,
+                                                        real inverse_density_b, real hydrostatic_step) {
+  const real carried = pressure_a + hydrostatic_step;
+  const real wall = carried > pressure_b ? carried : pressure_b;
+  return pressure_term_a + wall * inverse_density_b * inverse_density_b;
 }
 
 }  // namespace hycoast::sph

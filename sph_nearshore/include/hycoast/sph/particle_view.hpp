@@ -19,6 +19,9 @@ struct ParticleView {
   const real* vz = nullptr;
   const real* density = nullptr;
   const real* pressure = nullptr;
+  // mDBC only (size boundary_count): 1 where the wall particle's ghost node
+  // was interpolated to first order (modified_dbc.hpp), 0 where it was not.
+  const unsigned char* ghost_resolved = nullptr;
 
   HOST_DEVICE bool is_fluid(int i) const { return i >= boundary_count; }
 };

@@ -182,6 +182,7 @@ class Solver : private StepStages {
   std::vector<real> vx0_, vz0_, rho0_;
   std::vector<real> ax_, az_, drho_, viscous_rate_;
   std::vector<int> neighbours_;
+  std::vector<unsigned char> ghost_resolved_;  // mDBC: ParticleView::ghost_resolved (boundary_count)
   CellList cells_;
   double smoothing_length_ = 0, mass_ = 0;
   SolverCounters counters_;
