@@ -72,8 +72,9 @@ struct Interaction {
       pair.inverse_density_b = real(1) / rhob;
       const real sound_b = in.eos.local_sound_speed(rhob);
       const real m = p.mass;
-      // Pressure gradient, eq. (7); a wall particle of mDBC whose ghost node
-      // could not be interpolated to first order by its wall rule.
+      // Pressure gradient, eq. (7); with an mDBC wall particle whose ghost node
+      // was not interpolated to first order, by the wall rule of
+      // modified_dbc.hpp (step 3).
       const real pressure_terms =
           kModifiedDbc && !p.is_fluid(b) && !p.ghost_resolved[b]
               ? modified_dbc_pair_pressure_term(

@@ -51,8 +51,8 @@
 //      layer (with a 0.075 m obstacle on through all three, 2.9 dp, where
 //      the deeper layers' ghost nodes see nothing of it).
 //    The wall rule, where the ghost node's fluid cannot support the
-//    first-order interpolation of step 1 (its Shepard or dry fallback, the
-//    first kind and thin jets): the wall answers particle a with at least a's
+//    first-order interpolation of step 1 (its Shepard or dry fallback: the
+//    first kind, and thin jets): the wall answers particle a with at least a's
 //    own pressure carried to the wall particle by the wall condition of step 2
 //    (Adami et al. 2012 eq. 27, anchored at a instead of at the ghost node:
 //    the mirror-particle picture of a wall, in which the fluid beyond it
@@ -62,12 +62,13 @@
 //      P_b = max(p_b, p_a + rho0 g . (r_b - r_a)).
 //    Where a is in tension the carried value is below p_b >= 0 and nothing
 //    changes. Where the ghost node is resolved, p_b stands: applied there as
-//    well, the rule held that dam break (deepest 0.41 dp) but fed the
-//    pressure noise of waves over the bed (the max of two noisy estimates is
-//    biased up, a one-sided stiffness): without density diffusion the flat
-//    flume's waves went unstable (164 particles lost, ARMAE 2.8 at one
-//    wavelength, tests/coupling/test_flat_flume.cpp); only for approaching
-//    pairs it held the dam break too but damped those waves by 13-32 %.
+//    well, the rule held that dam break (deepest 0.41 dp) but, without
+//    density diffusion, made the flat flume's waves unstable (164 particles
+//    lost, ARMAE 2.8 at one wavelength, tests/coupling/test_flat_flume.cpp;
+//    likely because the larger of two noisy pressures is biased up: a
+//    one-sided stiffness that feeds the noise of the waves over the bed);
+//    only for approaching pairs it held the dam break too but damped those
+//    waves by 13-32 %.
 //    Measured with the rule as it is: the flat flume unchanged (ARMAE
 //    0.035/0.046/0.072 at 1/2/3 wavelengths against 0.036/0.045/0.070), the
 //    dam break overtopping 17 particle-steps past dp/2, deepest 0.54 dp
