@@ -234,16 +234,29 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
 INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
                          [](const auto& info) { return info.param; });
 // mDBC fails the penetration check (run it with --gtest_also_run_disabled_tests):
-// fluid centres pass the wall face by more than dp/2, 115 particle-steps,
-// deepest 0.71 dp here (a thin film sliding down the right wall sits 0.45 dp
-// inside it, a fast sheet on the bed 0.47 dp); with the obstacle 0.075 m high
-// (its top then dp/2 off the lattice) particles went through all three layers
-// of the right wall, 2.9 dp, at the jet's impact (t = 0.69 s, rho 0.77 rho0,
-// moving outwards). Without the obstacle both types pass (mDBC deepest
-// 0.38 dp). Likely cause, not yet proven: where the film is thin its ghost
-// nodes find little fluid, the wall particles are clamped to rho0, so p_b = 0
-// and nothing pushes the film out (DBC's wall density rises as fluid comes
-// near). Enabled once the solver keeps mDBC walls tight.
+// 17 particle-steps past dp/2, deepest 0.54 dp. The cause, measured (the pair
+// forces of every penetrating particle split into its own pressure term, the
+// wall's, and the fluid's; the mDBC wall density has no memory of the flow):
+// - lone particles or thin films still in tension from the jet's break-up
+//   (0.985 rho0, p_a = -4.3 kPa, no fluid neighbour) beside a wall whose
+//   ghost nodes see only them (sum V W 0.1): rho_b is clamped to rho0, p_b = 0,
+//   and the pair's own P_a/rho_a^2 term draws them in at up to 190 m/s2;
+// - a jet hitting the wall at 1.7-3.3 m/s, whose ghost nodes, in a thin or
+//   partly filled support (sum V W 0.3-0.7), give rho_b 1.03-1.07 rho0 while
+//   the impinging particle has 1.07-1.17 rho0: the wall answers with a part
+//   of the fluid's own pressure, and the particle passes the first layer;
+//   behind it the deeper layers' ghost nodes see nothing of it.
+// DBC holds because its wall density rises by continuity as fluid comes near.
+// The wall rule of modified_dbc.hpp (step 3) answers a fluid particle with
+// its own pressure where the ghost node is not resolved: before it 115
+// particle-steps, deepest 0.71 dp. What remains are jets at resolved ghost
+// nodes (sum V W 0.45-0.59, rho_b 1.03-1.05 against 1.06-1.10 rho0). With
+// the obstacle 0.075 m high (its top dp/2 off the lattice) the rule changes
+// nothing: 4068 particle-steps (4026 before), through all three layers of the
+// right wall (2.9 dp) at the jet's impact in the corner (t = 0.66 s), where
+// the ghost nodes are resolved. The variants tried for those are in
+// modified_dbc.hpp. Without the obstacle both types pass (mDBC deepest
+// 0.38 dp before the rule).
 INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values("mdbc"),
                          [](const auto& info) { return info.param; });
 
