@@ -105,13 +105,6 @@ class BoundaryFileTarget final : public RelaxationTarget {
   double celerity_, ramp_duration_;
 };
 
-// The layer of height z among the K = `layers` layers whose interfaces
-// (K + 1, from the bed) are given: layer k holds z in [interfaces[k],
-// interfaces[k+1]); below the bed the bottom layer, above the surface the top.
-std::size_t layer_containing(const double* interfaces, std::size_t layers, double z) {
-  return static_cast<std::size_t>(std::upper_bound(interfaces + 1, interfaces + layers, z) - (interfaces + 1));
-}
-
 // z of a file bed profile at x (piecewise linear, constant beyond its ends).
 double profile_z(const std::vector<double>& px, const std::vector<double>& pz, double x) {
   if (x <= px.front()) return pz.front();
@@ -239,7 +232,10 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
                                    ? &data.z_interface[data.interface_index(n, options_.station, 0)]
                                    : still_interfaces.data();
     for (std::size_t j = 0; j < levels; ++j) {
-      raw[n * levels + j] = u[layer_containing(interfaces, layers, level_z_[j])];
+      // Layer k holds z in [interfaces[k], interfaces[k+1]); below the bed the
+      // bottom layer, above the surface the top layer.
+      const double* upper = std::upper_bound(interfaces + 1, interfaces + layers, level_z_[j]);
+      raw[n * levels + j] = u[upper - (interfaces + 1)];
     }
   }
 
