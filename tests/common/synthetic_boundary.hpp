@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hycoast/boundary_file.hpp"
+#include "hycoast/sph/piston.hpp"  // dispersion_wavenumber
 
 namespace hycoast_test {
 
@@ -46,22 +47,11 @@ inline BoundaryData make_data(double depth, int layers, double duration, double 
   return data;
 }
 
-// Exact linear dispersion relation omega^2 = g k tanh(k d), by Newton.
-inline double wavenumber(double omega, double depth) {
-  double k = omega * omega / kGravity;
-  for (int i = 0; i < 50; ++i) {
-    const double f = kGravity * k * std::tanh(k * depth) - omega * omega;
-    const double df = kGravity * std::tanh(k * depth) + kGravity * k * depth / std::pow(std::cosh(k * depth), 2);
-    k -= f / df;
-  }
-  return k;
-}
-
 // A linear regular wave at the station (x = 0 phase): the lab flume of issue 5.
 struct LinearWave {
   double depth = 0.4, height = 0.04, period = 1.5;
   double omega() const { return 2.0 * kPi / period; }
-  double k() const { return wavenumber(omega(), depth); }
+  double k() const { return hycoast::sph::dispersion_wavenumber(omega(), depth, kGravity); }
   double eta(double t) const { return 0.5 * height * std::cos(omega() * t); }
   // u(z, t) = a omega cosh(k(z + d)) / sinh(k d) cos(omega t)
   double u(double t, double z) const {
