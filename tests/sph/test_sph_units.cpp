@@ -274,26 +274,19 @@ z_max = 1.02
   EXPECT_NEAR(z, 1.01 - 0.5 * 9.81 * solver.time() * solver.time(), 1e-12);
 }
 
+// A 0.3 m wide water column against the left wall of a 0.6 m tank (dp
+// 0.02 m), the right end open (no wall, the domain box 0.5 m high) or closed.
+std::string column_in_tank(double column_height, bool open_right_end) {
+  return std::string("[simulation]\ndp = 0.02\nduration = 1.0\n[domain]\nx_min = 0.0\nx_max = 0.6\nwall_top = 0.4\n") +
+         (open_right_end ? "right_wall = false\ntop = 0.5\n" : "") + "[seabed]\nz = 0.0\n[[fluid]]\nx_max = 0.3\nz_max = " +
+         std::to_string(column_height) + "\n";
+}
+
 TEST(SphSolver, FluidLeavingTheDomainIsCountedAndRemoved) {
   // A column released towards an open end (no right wall): the fluid that
   // falls off the bed's end and out of the domain box is removed and counted,
   // mass is the remaining particles' mass, and nothing non-finite is kept.
-  CaseSetup setup = sph_test::setup_from_text(R"(
-[simulation]
-dp = 0.02
-duration = 1.0
-[domain]
-x_min = 0.0
-x_max = 0.6
-wall_top = 0.4
-right_wall = false
-top = 0.5
-[seabed]
-z = 0.0
-[[fluid]]
-x_max = 0.3
-z_max = 0.3
-)");
+  CaseSetup setup = sph_test::setup_from_text(column_in_tank(0.3, true));
   Solver solver(std::move(setup.scene));
   const int initial = solver.fluid_count();
   while (solver.time() < 1.0) solver.step();
@@ -325,20 +318,7 @@ TEST(SphSolver, LossReasonsInTheirOrder) {
 TEST(SphSolver, NonFiniteFluidStopsTheRunAsANumericalFailure) {
   // A NaN is never water that may be dropped: the step that finds one throws
   // NumericalError (exit status 3) naming the time, instead of removing it.
-  CaseSetup setup = sph_test::setup_from_text(R"(
-[simulation]
-dp = 0.02
-duration = 1.0
-[domain]
-x_min = 0.0
-x_max = 0.6
-wall_top = 0.4
-[seabed]
-z = 0.0
-[[fluid]]
-x_max = 0.3
-z_max = 0.2
-)");
+  CaseSetup setup = sph_test::setup_from_text(column_in_tank(0.2, false));
   Scene& scene = setup.scene;
   scene.particles.vx[scene.boundary_count + 5] = std::numeric_limits<real>::quiet_NaN();
   Solver solver(std::move(setup.scene));
