@@ -9,6 +9,7 @@
 
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
+#include "hycoast/sph/case_setup.hpp"  // BedProfile
 #include "hycoast/sph/piston.hpp"  // dispersion_wavenumber
 
 namespace hycoast::sph {
@@ -105,15 +106,6 @@ class BoundaryFileTarget final : public RelaxationTarget {
   double celerity_, ramp_duration_;
 };
 
-// z of a file bed profile at x (piecewise linear, constant beyond its ends).
-double profile_z(const std::vector<double>& px, const std::vector<double>& pz, double x) {
-  if (x <= px.front()) return pz.front();
-  if (x >= px.back()) return pz.back();
-  const std::size_t i = static_cast<std::size_t>(std::upper_bound(px.begin(), px.end(), x) - px.begin());
-  const double a = (x - px[i - 1]) / (px[i] - px[i - 1]);
-  return pz[i - 1] + a * (pz[i] - pz[i - 1]);
-}
-
 }  // namespace
 
 MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingBoundaryOptions& options)
@@ -178,15 +170,15 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     }
     // The shift is exact only over a flat bed: the file's bed profile must be
     // the station depth over the zone, within dp/2.
-    const auto& bed_x = header.bed_x;
-    const auto& bed_z = header.bed_z;
+    const BedProfile bed{header.bed_x, header.bed_z};
+    const auto& bed_x = bed.x;
     if (!bed_x.empty()) {
       const double x0 = station_x_ - relaxation_length, x1 = station_x_;
       std::vector<double> probes{x0, x1};
       for (std::size_t i = 0; i < bed_x.size(); ++i)
         if (bed_x[i] > x0 && bed_x[i] < x1) probes.push_back(bed_x[i]);
       for (const double x : probes) {
-        const double z = profile_z(bed_x, bed_z, x);
+        const double z = bed.at(x);
         if (std::abs(z + station_depth_) > 0.5 * dp) {
           throw InputError(input_message(
               file, "bed_z",
