@@ -684,4 +684,9 @@ double CumulativeIntegral::value_at(double t) const {
   return (1.0 - i.weight) * values_[i.index] + i.weight * values_[i.index + 1];
 }
 
+double CumulativeIntegral::rate_at(double t) const {
+  const TimeInterval i = locate_time(time_, t);
+  return (values_[i.index + 1] - values_[i.index]) / (time_[i.index + 1] - time_[i.index]);
+}
+
 }  // namespace hycoast::boundary

@@ -178,7 +178,7 @@ __global__ void modified_dbc_kernel(Kernel kernel, ParticleView p, CellGridView 
   const int b = blockIdx.x * blockDim.x + threadIdx.x;
   if (b >= p.boundary_count) return;
   density[b] = modified_dbc_density(kernel, p, grid, p.x[b], p.z[b], p.x[b] + ghost_dx[b],
-                                    p.z[b] + ghost_dz[b], wall, ghost_resolved + b);
+                                    p.z[b] + ghost_dz[b], p.wall_ax[b], p.wall_az[b], wall, ghost_resolved + b);
 }
 
 __global__ void pressure_kernel(TaitEquationOfState eos, int count, const real* density, real* pressure) {
@@ -320,6 +320,13 @@ class CudaStepper final : public DeviceStepper {
       upload(ghost_dx_.data(), scene.ghost_dx.data(), boundary_count_);
       upload(ghost_dz_.data(), scene.ghost_dz.data(), boundary_count_);
       ghost_resolved_.resize(boundary_count_);
+      // The walls' accelerations: zero here (fixed walls stay so); the
+      // moving bodies' come with bodies_moved, which the Solver calls before
+      // the first step.
+      wall_ax_.resize(boundary_count_);
+      wall_az_.resize(boundary_count_);
+      check(cudaMemset(wall_ax_.data(), 0, boundary_count_ * sizeof(real)), "memset");
+      check(cudaMemset(wall_az_.data(), 0, boundary_count_ * sizeof(real)), "memset");
     }
     reductions_device_.resize(1);
     check(cudaMallocHost(&reductions_host_, sizeof(StepReductions)), "cudaMallocHost");
@@ -445,13 +452,17 @@ class CudaStepper final : public DeviceStepper {
     check(cudaGetLastError(), "corrector");
   }
 
-  void bodies_moved(const ParticleArrays& host) override {
+  void bodies_moved(const ParticleArrays& host, const real* wall_ax, const real* wall_az) override {
     for (const auto& [begin, end] : moving_) {
       const std::size_t count = end - begin;
       upload(state_.x.data() + begin, host.x.data() + begin, count);
       upload(state_.z.data() + begin, host.z.data() + begin, count);
       upload(state_.vx.data() + begin, host.vx.data() + begin, count);
       upload(state_.vz.data() + begin, host.vz.data() + begin, count);
+      if (wall_ax && wall_az) {
+        upload(wall_ax_.data() + begin, wall_ax + begin, count);
+        upload(wall_az_.data() + begin, wall_az + begin, count);
+      }
     }
   }
 
@@ -501,9 +512,10 @@ class CudaStepper final : public DeviceStepper {
     v.vz = state_.vz.data();
     v.density = state_.density.data();
     v.pressure = pressure_.data();
-    v.ghost_resolved = boundary_count_ > 0 && physics_.boundary == BoundaryType::kModifiedDynamic
-                           ? ghost_resolved_.data()
-                           : nullptr;
+    const bool modified_dbc = boundary_count_ > 0 && physics_.boundary == BoundaryType::kModifiedDynamic;
+    v.ghost_resolved = modified_dbc ? ghost_resolved_.data() : nullptr;
+    v.wall_ax = modified_dbc ? wall_ax_.data() : nullptr;
+    v.wall_az = modified_dbc ? wall_az_.data() : nullptr;
     return v;
   }
   CellGridView grid_view() {
@@ -614,6 +626,7 @@ class CudaStepper final : public DeviceStepper {
   DeviceArray<PointSums> sample_sums_;
   DeviceArray<double> relax_u_, relax_keep_;  // this step's relaxation table
   DeviceArray<unsigned char> ghost_resolved_;  // mDBC: ParticleView::ghost_resolved
+  DeviceArray<real> wall_ax_, wall_az_;        // mDBC: ParticleView::wall_ax, wall_az
   DeviceArray<DampingZone> zones_;
   DeviceArray<unsigned char> temporary_;
   DeviceArray<StepReductions> reductions_device_;

@@ -192,8 +192,12 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
   }
   std::vector<double> file_time(records);
   for (std::size_t n = 0; n < records; ++n) file_time[n] = data.time[n] - start - shift;
+  // The record at or before SPH time 0; one within rounding after it (an
+  // offset that lands on a record) counts as at 0, so that step 5 inserts no
+  // interval of 1e-16 s, whose slope, the rows' acceleration, would be noise.
+  const double at_zero = 1e-9 * (file_time[1] - file_time[0]);
   const std::size_t first_used = static_cast<std::size_t>(
-      std::upper_bound(file_time.begin(), file_time.end(), 0.0) - file_time.begin() - 1);
+      std::upper_bound(file_time.begin(), file_time.end(), at_zero) - file_time.begin() - 1);
   const double eta_max = *std::max_element(eta.begin() + first_used, eta.end());
   const double eta_min = *std::min_element(eta.begin() + first_used, eta.end());
 
@@ -507,6 +511,11 @@ double MovingBoundary::displacement(std::size_t level, double t) const {
   return rows_[level].at(t);
 }
 
+double MovingBoundary::acceleration_at(std::size_t level, double t) const {
+  check_time(t);
+  return rows_[level].rate_at(t);
+}
+
 std::size_t MovingBoundary::level_of(double rest_z) const {
   const double dz = options_.row_spacing;
   const long j = std::lround((rest_z - level_z_.front()) / dz);
@@ -525,6 +534,14 @@ void MovingBoundary::evaluate(double t, std::size_t count, const double* rest_x,
     z[i] = rest_z[i];
     vx[i] = velocity(level, t);
     vz[i] = 0.0;
+  }
+}
+
+void MovingBoundary::acceleration(double t, std::size_t count, const double*, const double* rest_z, double* ax,
+                                  double* az) {
+  for (std::size_t i = 0; i < count; ++i) {
+    ax[i] = acceleration_at(level_of(rest_z[i]), t);
+    az[i] = 0.0;
   }
 }
 

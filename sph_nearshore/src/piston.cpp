@@ -28,6 +28,29 @@ double PistonMotion::velocity(double t) const {
   return ramp * amplitude_rate + ramp_rate * amplitude;
 }
 
+// X = r A sin(w t), A = S/2: X'' = r'' A sin + 2 r' A w cos - r A w^2 sin.
+double PistonMotion::acceleration_at(double t) const {
+  const double omega = 2.0 * kPiD / period_;
+  const double amplitude = 0.5 * stroke_ * std::sin(omega * t);
+  const double amplitude_rate = 0.5 * stroke_ * omega * std::cos(omega * t);
+  const double amplitude_curvature = -omega * omega * amplitude;
+  if (t >= ramp_time_) return amplitude_curvature;
+  const double phase = kPiD / ramp_time_;
+  const double ramp = 0.5 * (1.0 - std::cos(phase * t));
+  const double ramp_rate = 0.5 * phase * std::sin(phase * t);
+  const double ramp_curvature = 0.5 * phase * phase * std::cos(phase * t);
+  return ramp_curvature * amplitude + 2.0 * ramp_rate * amplitude_rate + ramp * amplitude_curvature;
+}
+
+void PistonMotion::acceleration(double t, std::size_t count, const double*, const double*, double* ax,
+                                double* az) {
+  const double a = acceleration_at(t);
+  for (std::size_t i = 0; i < count; ++i) {
+    ax[i] = a;
+    az[i] = 0.0;
+  }
+}
+
 void PistonMotion::evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z,
                             double* x, double* z, double* vx, double* vz) {
   const double dx = displacement(t);

@@ -82,10 +82,16 @@ Solver::Solver(Scene scene, ComputeBackend backend) : scene_(std::move(scene)) {
   drho_.resize(n);
   viscous_rate_.resize(n);
   neighbours_.resize(n);
-  if (ph.boundary == BoundaryType::kModifiedDynamic) ghost_resolved_.assign(scene_.boundary_count, 0);
+  if (ph.boundary == BoundaryType::kModifiedDynamic) {
+    ghost_resolved_.assign(scene_.boundary_count, 0);
+    wall_ax_.assign(scene_.boundary_count, real(0));  // fixed walls stay at exactly 0
+    wall_az_.assign(scene_.boundary_count, real(0));
+  }
   update_bodies(0.0);
-  if (backend == ComputeBackend::kCuda)
+  if (backend == ComputeBackend::kCuda) {
     device_ = make_cuda_stepper(scene_, p_, cells_.view(), smoothing_length_, mass_);
+    device_->bodies_moved(p_, wall_ax_data(), wall_az_data());
+  }
 }
 
 Solver::~Solver() = default;
@@ -105,12 +111,14 @@ void Solver::resume(ParticleArrays state, const SolverCounters& counters) {
   neighbours_.resize(n);
   counters_ = counters;
   compute_pressure();  // a function of the density (every stage recomputes it too)
+  update_wall_acceleration(counters_.time);  // those of the last stage before the checkpoint
   fresh_ = false;
   host_stale_ = false;
   if (device_) {
     // The particle count may have shrunk since construction: a new device state.
     device_.reset();
     device_ = make_cuda_stepper(scene_, p_, cells_.view(), smoothing_length_, mass_);
+    device_->bodies_moved(p_, wall_ax_data(), wall_az_data());
   }
 }
 
@@ -139,6 +147,8 @@ ParticleView Solver::particle_view() const {
   v.density = p_.density.data();
   v.pressure = p_.pressure.data();
   v.ghost_resolved = ghost_resolved_.empty() ? nullptr : ghost_resolved_.data();
+  v.wall_ax = wall_ax_data();
+  v.wall_az = wall_az_data();
   return v;
 }
 
@@ -181,7 +191,8 @@ void Solver::update_modified_dbc() {
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < nb; ++b)
       density[b] = modified_dbc_density(kernel, view, grid, view.x[b], view.z[b], view.x[b] + gdx[b],
-                                        view.z[b] + gdz[b], wall, resolved + b);
+                                        view.z[b] + gdz[b], view.wall_ax[b], view.wall_az[b], wall,
+                                        resolved + b);
   });
 }
 
@@ -235,6 +246,25 @@ void Solver::update_bodies(double t) {
       p_.z[i] = motion_z_[k];
       p_.vx[i] = real(motion_vx_[k]);
       p_.vz[i] = real(motion_vz_[k]);
+    }
+  }
+  update_wall_acceleration(t);
+}
+
+// Under mDBC the wall condition needs the walls' accelerations (modified_dbc.hpp
+// step 2); fixed walls keep the zeros they were given.
+void Solver::update_wall_acceleration(double t) {
+  if (wall_ax_.empty()) return;
+  for (Body& body : scene_.bodies) {
+    if (!body.motion) continue;
+    const std::size_t count = body.rest_x.size();
+    motion_ax_.resize(count);
+    motion_az_.resize(count);
+    body.motion->acceleration(t, count, body.rest_x.data(), body.rest_z.data(), motion_ax_.data(),
+                              motion_az_.data());
+    for (std::size_t k = 0; k < count; ++k) {
+      wall_ax_[body.begin + k] = real(motion_ax_[k]);
+      wall_az_[body.begin + k] = real(motion_az_[k]);
     }
   }
 }
@@ -363,8 +393,9 @@ void Solver::integrate(double dt, ParticleStage stage) {
   fresh_ = false;
 }
 
-// On the CPU the moving bodies were written into the state itself.
-void Solver::bodies_moved(const ParticleArrays&) {}
+// On the CPU the moving bodies were written into the state itself (and their
+// accelerations into wall_ax_, wall_az_).
+void Solver::bodies_moved(const ParticleArrays&, const real*, const real*) {}
 
 // One symplectic step (symplectic.hpp), the same sequence for every backend:
 // only the stages differ (this class's OpenMP loops, or the CUDA kernels).
@@ -407,14 +438,14 @@ void Solver::step(double max_dt) {
   // Predictor to t^{n+1/2}, the moving bodies there.
   stages.predict(dt);
   update_bodies(counters_.time + 0.5 * dt);
-  stages.bodies_moved(p_);
+  stages.bodies_moved(p_, wall_ax_data(), wall_az_data());
 
   // Stage 2: derivatives at t^{n+1/2}, corrector, moving bodies, damping and
   // relaxation at t^{n+1}.
   const StageReductions second = stages.interact(false);
   stages.correct(dt);
   update_bodies(counters_.time + dt);
-  stages.bodies_moved(p_);
+  stages.bodies_moved(p_, wall_ax_data(), wall_az_data());
   stages.damp(dt);
   if (scene_.relaxation) stages.relax(relaxation_table(counters_.time + dt, dt));
 

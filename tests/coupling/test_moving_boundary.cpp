@@ -103,6 +103,7 @@ TEST(MovingBoundary, LinearInTimeVelocityWithOffsetIsIntegratedExactly) {
     const double exact = a * t + 0.5 * b * ((offset + t) * (offset + t) - offset * offset);
     EXPECT_NEAR(mb.displacement(0, t), exact, 1e-12) << t;
     EXPECT_NEAR(mb.velocity(3, t), a + b * (offset + t), 1e-12) << t;
+    EXPECT_NEAR(mb.acceleration_at(3, t), b, 1e-12) << t;  // the mDBC wall's acceleration
   }
   EXPECT_THROW(mb.displacement(0, mb.end_time() * 1.001), std::out_of_range);
 }
@@ -121,6 +122,52 @@ TEST(MovingBoundary, DisplacementIsTheIntegralOfTheVelocity) {
       EXPECT_NEAR(derivative, mb.velocity(j, t), 1e-8);
     }
   }
+}
+
+// The acceleration each row reports (mDBC's moving wall, modified_dbc.hpp)
+// is the slope of the same smoothed, drift-filtered, ramped piecewise-linear
+// velocity that the displacement integrates: central differences of the
+// velocity inside a record interval give it, and evaluate's particles and
+// acceleration's agree row by row. Against linear theory, du/dt of the wave
+// (amplitude omega u_surface) within a few percent of that amplitude (the
+// O(dt^2) of the records and the layer means).
+TEST(MovingBoundary, AccelerationIsTheSlopeOfTheVelocityOfEachRow) {
+  const LinearWave wave;
+  const double dp = 0.02;
+  const BoundaryData data = make_data(wave.depth, 8, 15.0, 0.02, [&](double t) { return wave.eta(t); },
+                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  auto options = options_for(dp, wave.depth);
+  options.ramp_duration = 1.0;
+  options.particle_layers = 2;
+  MovingBoundary mb(data, options);
+  for (double t : {0.3137, 2.2121, 7.41, 11.0234}) {  // inside intervals: the acceleration jumps at records
+    for (std::size_t j : {std::size_t{0}, mb.level_count() / 2, mb.level_count() - 1}) {
+      const double h = 1e-5;
+      const double derivative = (mb.velocity(j, t + h) - mb.velocity(j, t - h)) / (2 * h);
+      EXPECT_NEAR(mb.acceleration_at(j, t), derivative, 1e-8 * (1 + std::fabs(derivative)));
+    }
+  }
+  const auto rest = mb.rest_positions();
+  std::vector<double> rx, rz, ax(rest.size()), az(rest.size());
+  for (const auto& p : rest) {
+    rx.push_back(p[0]);
+    rz.push_back(p[1]);
+  }
+  mb.acceleration(4.21, rest.size(), rx.data(), rz.data(), ax.data(), az.data());
+  const double omega = 2 * kPi / wave.period, amplitude = omega * wave.u(0.0, 0.0);
+  double worst = 0.0;
+  for (std::size_t i = 0; i < rest.size(); ++i) {
+    const std::size_t row = i % mb.level_count();
+    EXPECT_EQ(ax[i], mb.acceleration_at(row, 4.21));
+    EXPECT_EQ(az[i], 0.0);
+    if (mb.level_z(row) < -0.5 * wave.height) {
+      const double e = 1e-4;
+      worst = std::max(worst, std::fabs(ax[i] - (wave.u(4.21 + e, mb.level_z(row)) - wave.u(4.21 - e, mb.level_z(row))) /
+                                                    (2 * e)) / amplitude);
+    }
+  }
+  std::cout << "row accelerations against linear theory: worst " << worst << " of omega u_surface\n";
+  EXPECT_LT(worst, 0.1);
 }
 
 // Largest error of the MB row velocities against linear theory under crests

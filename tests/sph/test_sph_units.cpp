@@ -148,8 +148,19 @@ TEST(SphWavemaker, BieselLimitsAndDispersion) {
   EXPECT_DOUBLE_EQ(piston.displacement(0.0), 0.0);
   EXPECT_NEAR(piston.displacement(3.0 + 0.375), 0.05, 1e-12);  // after the ramp, a quarter period
   const double e = 1e-6;
-  for (double t : {0.4, 1.7, 3.2})
+  for (double t : {0.4, 1.7, 3.2}) {
     EXPECT_NEAR(piston.velocity(t), (piston.displacement(t + e) - piston.displacement(t - e)) / (2 * e), 1e-7);
+    // The acceleration (mDBC's moving wall) is the derivative of that velocity.
+    EXPECT_NEAR(piston.acceleration_at(t), (piston.velocity(t + e) - piston.velocity(t - e)) / (2 * e), 1e-6);
+  }
+  // After the ramp: -omega^2 X exactly; every particle of the paddle the same, horizontal.
+  EXPECT_NEAR(piston.acceleration_at(3.2), -std::pow(omega, 2) * piston.displacement(3.2), 1e-12);
+  const double rest[2] = {0.0, 0.1};
+  double ax[2], az[2];
+  piston.acceleration(1.7, 2, rest, rest, ax, az);
+  EXPECT_EQ(ax[0], piston.acceleration_at(1.7));
+  EXPECT_EQ(ax[1], ax[0]);
+  EXPECT_EQ(az[0], 0.0);
 }
 
 TEST(SphCellList, FindsExactlyTheNeighboursOfBruteForce) {
@@ -383,7 +394,7 @@ TEST(SphModifiedDbc, CornerParticlesDoNotOvershootTheFluidInAnImpact) {
   for (int b = 0; b < nb; ++b) {
     if (a.x[b] > 0.0 || a.z[b] > 0.0) continue;  // the particles of the corner block
     const double gx = a.x[b] + scene.ghost_dx[b], gz = a.z[b] + scene.ghost_dz[b];
-    const double rho_b = modified_dbc_density(kernel, view, cells.view(), a.x[b], a.z[b], gx, gz, wall);
+    const double rho_b = modified_dbc_density(kernel, view, cells.view(), a.x[b], a.z[b], gx, gz, 0.0, 0.0, wall);
     double densest = 1000.0;
     for (int j = nb; j < n; ++j)
       if (std::hypot(a.x[j] - gx, a.z[j] - gz) < 2 * h) densest = std::max(densest, double(a.density[j]));
@@ -393,6 +404,110 @@ TEST(SphModifiedDbc, CornerParticlesDoNotOvershootTheFluidInAnImpact) {
   }
   EXPECT_GT(farthest_ghost, 6 * scene.particle_spacing);  // the corner case is exercised
   EXPECT_LT(worst_excess, 1e-3);
+}
+
+namespace {
+
+// The whole tank translating with a constant acceleration a: x = x0 + a t^2 / 2.
+class UniformAcceleration final : public PrescribedMotion {
+ public:
+  UniformAcceleration(double ax, double az) : ax_(ax), az_(az) {}
+  void evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z, double* x, double* z,
+                double* vx, double* vz) override {
+    for (std::size_t i = 0; i < count; ++i) {
+      x[i] = rest_x[i] + 0.5 * ax_ * t * t;
+      z[i] = rest_z[i] + 0.5 * az_ * t * t;
+      vx[i] = ax_ * t;
+      vz[i] = az_ * t;
+    }
+  }
+  void acceleration(double, std::size_t count, const double*, const double*, double* ax, double* az) override {
+    for (std::size_t i = 0; i < count; ++i) {
+      ax[i] = ax_;
+      az[i] = az_;
+    }
+  }
+  std::string describe() const override { return "uniform acceleration"; }
+
+ private:
+  double ax_, az_;
+};
+
+}  // namespace
+
+// A closed tank full of water accelerating uniformly with a = (1.5, 0.8) m/s2
+// (the bed and walls one body with that prescribed motion): in the tank's
+// frame the fluid is at rest under the effective gravity g - a, so the exact
+// pressure is p = p_ref + rho0 (g - a) . (r - r_ref) (the surface tilted by
+// -a_x / (g + a_z)). With the fluid set to that field, the mDBC wall
+// pressures (the whole chain: the body's PrescribedMotion::acceleration, the
+// solver's wall accelerations, the wall condition of modified_dbc.hpp) must
+// be that field at the wall particles, within what the wall condition itself
+// allows: the step dP = rho0 (g - a) . (r_b - r_g) is written as a density
+// through the Tait equation linearised at the ghost node, which is off by its
+// curvature, (gamma - 1) / 2 dP^2 / (rho0 c^2) (18 Pa for the 1.1 kPa step of
+// the deepest bed layer here; the same for a fixed wall), plus 0.5 % of dP
+// for the interpolation. With g alone (the fixed wall's condition) every wall
+// particle would be off by rho0 a . (r_b - r_g), beyond that bound for all
+// but a few corner particles (where a_x dx and a_z dz partly cancel); the
+// test checks it is not.
+TEST(SphModifiedDbc, AcceleratingTankWallsCarryTheFluidPressureWithGravityLessTheirAcceleration) {
+  const double width = 0.4, depth = 0.2, rho0 = 1000.0, g = 9.81, ax = 1.5, az = 0.8;
+  const std::string text = R"(
+[simulation]
+dp = 0.02
+duration = 0.1
+[physics]
+boundary = "mdbc"
+boundary_layers = 3
+[domain]
+x_min = 0.0
+x_max = 0.4
+wall_top = 0.3
+[seabed]
+z = 0.0
+[[fluid]]
+z_max = 0.2
+)";
+  CaseSetup setup = sph_test::setup_from_text(text);
+  Scene& scene = setup.scene;
+  ASSERT_EQ(scene.bodies.size(), 1u);  // the bed and both walls: body 0
+  Body& tank = scene.bodies[0];
+  for (int i = tank.begin; i < tank.end; ++i) {
+    tank.rest_x.push_back(scene.particles.x[i]);
+    tank.rest_z.push_back(scene.particles.z[i]);
+  }
+  tank.motion = std::make_unique<UniformAcceleration>(ax, az);
+  // The exact field, with p_ref = rho0 g depth / 2 at the top of the left wall
+  // so that it stays positive (no wall clamp) under the tilted surface.
+  const double c0 = scene.sound_speed;
+  const TaitEquationOfState eos = TaitEquationOfState::make(real(rho0), real(c0));
+  auto exact = [&](double x, double z) { return 0.5 * rho0 * g * depth + rho0 * (-ax * x + (-g - az) * (z - depth)); };
+  for (std::size_t i = scene.boundary_count; i < scene.particles.size(); ++i)
+    scene.particles.density[i] = eos.density_at_pressure(real(exact(scene.particles.x[i], scene.particles.z[i])));
+  const std::vector<double> ghost_dx = scene.ghost_dx, ghost_dz = scene.ghost_dz;
+  Solver solver(std::move(scene));
+  solver.refresh();
+  const ParticleArrays& p = solver.particles();
+  const double h = solver.smoothing_length();
+  double worst = 0;  // error / bound
+  int checked = 0, telling = 0;  // particles checked; of them, those the acceleration term alone would fail
+  for (int b = 0; b < solver.boundary_count(); ++b) {
+    const double dx = -ghost_dx[b], dz = -ghost_dz[b];  // r_b - r_g
+    const double gx = p.x[b] - dx, gz = p.z[b] - dz;
+    // Ghost nodes whose support lies inside the water (the field is exact there).
+    if (gz > depth - 2 * h || gx < 0 || gx > width) continue;
+    const double step = rho0 * ((-ax) * dx + (-g - az) * dz);
+    const double bound = 3.0 * step * step / (rho0 * c0 * c0) + 0.005 * std::fabs(step) + 0.5;
+    worst = std::max(worst, std::fabs(p.pressure[b] - exact(p.x[b], p.z[b])) / bound);
+    if (std::fabs(rho0 * (ax * dx + az * dz)) > bound) ++telling;
+    ++checked;
+  }
+  std::cout << checked << " wall particles: worst |p_b - p_exact| " << worst << " of the bound; without the "
+            << "wall's acceleration " << telling << " of them beyond it\n";
+  EXPECT_GT(checked, 100);
+  EXPECT_GT(telling, 0.9 * checked);  // the test can tell
+  EXPECT_LT(worst, 1.0);
 }
 
 TEST(SphOutput, SnapshotAndCollection) {

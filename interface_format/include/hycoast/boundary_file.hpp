@@ -185,6 +185,9 @@ class CumulativeIntegral {
   CumulativeIntegral(std::vector<double> time, Series series);
   double at(double t) const;  // throws std::out_of_range outside [time.front(), time.back()]
   double value_at(double t) const;  // the interpolated series itself at t
+  // The slope of the interpolated series at t, d(value_at)/dt: constant on
+  // each interval, that of the later interval at a record time.
+  double rate_at(double t) const;
 
  private:
   std::vector<double> time_, values_, cumulative_;

@@ -69,8 +69,10 @@ class StepStages {
   // The corrector from the kept state at t^n with the derivatives at t^{n+1/2}.
   virtual void correct(double dt) = 0;
   // The moving bodies' particles in `host` (Solver::update_bodies) hold their
-  // new positions and velocities: a device backend uploads those ranges.
-  virtual void bodies_moved(const ParticleArrays& host) = 0;
+  // new positions and velocities, and under mDBC `wall_ax`, `wall_az` (host
+  // arrays of boundary_count, else null) their accelerations
+  // (ParticleView::wall_ax): a device backend uploads those ranges.
+  virtual void bodies_moved(const ParticleArrays& host, const real* wall_ax, const real* wall_az) = 0;
   // Velocities of fluid in the damping zones, over the step dt.
   virtual void damp(double dt) = 0;
   // Velocities of fluid in the relaxation zone toward this step's table

@@ -79,7 +79,8 @@ struct Interaction {
           kModifiedDbc && !p.is_fluid(b) && !p.ghost_resolved[b]
               ? modified_dbc_pair_pressure_term(
                     pressure_a, pressure_term_a, p.pressure[b], pair.inverse_density_b,
-                    -in.eos.reference_density * (in.gravity_x * pair.dx + in.gravity_z * pair.dz))
+                    wall_pressure_step(in.eos.reference_density, in.gravity_x, in.gravity_z, p.wall_ax[b],
+                                       p.wall_az[b], -pair.dx, -pair.dz))
               : pressure_term_a + p.pressure[b] * pair.inverse_density_b * pair.inverse_density_b;
       const real pressure = -m * pressure_terms * pair.gradient_factor;
       ax += pressure * pair.dx;

@@ -17,10 +17,15 @@
 //    and without that rule.)
 // 2. Ghost node to boundary particle: the pressure is carried along the wall
 //    normal with the hydrostatic gradient only,
-//      p_b = p_g + rho0 g . (r_b - r_g)
+//      p_b = p_g + rho0 (g - a_wall) . (r_b - r_g)
 //    (the wall condition dp/dn = rho (g - a_wall) . n of Adami, Hu & Adams
-//    2012, J. Comput. Phys. 231, eq. 27, for a fixed wall; DualSPHysics'
-//    mDBC2 "pressure cloning"), written as a density through the Tait
+//    2012, J. Comput. Phys. 231, eq. 27; a_wall the wall particle's
+//    acceleration, PrescribedMotion::acceleration, 0 for a fixed wall, where
+//    the expression is the fixed wall's bit for bit; DualSPHysics' mDBC2
+//    "pressure cloning", Mdbc2PressClone, uses the same g - a). A piston or
+//    the coupling's moving boundary accelerating at 7-10 % of g, with its
+//    ghost nodes up to 2 x 3 dp away, would otherwise be off by
+//    rho0 a_wall . (r_b - r_g)), written as a density through the Tait
 //    equation linearised at rho_g. English et al. (2022) extrapolated with the
 //    SPH density gradient, rho_b = rho_g + (r_b - r_g) . grad rho; in an
 //    impact that gradient is large, and a corner particle lies up to 7 dp
@@ -59,7 +64,7 @@
 //    mirrors the fluid before it; Colagrossi & Landrini 2003, J. Comput.
 //    Phys. 191; Marrone et al. 2011, Comput. Methods Appl. Mech. Engrg. 200,
 //    whose fixed ghost particles mDBC's boundary particles are):
-//      P_b = max(p_b, p_a + rho0 g . (r_b - r_a)).
+//      P_b = max(p_b, p_a + rho0 (g - a_wall) . (r_b - r_a)).
 //    Where a is in tension the carried value is below p_b >= 0 and nothing
 //    changes. Where the ghost node is resolved, p_b stands: applied there as
 //    well, the rule held that dam break (deepest 0.41 dp) but, without
@@ -156,27 +161,38 @@ HOST_DEVICE real ghost_node_density(const Kernel& kernel, const ParticleView& p,
          det;
 }
 
-// The density of boundary particle (bx, bz) whose ghost node is (gx, gz);
+// The pressure step of the wall condition (step 2) from a point to another
+// `dx`, `dz` (m) away: rho0 (g - a_wall) . (dx, dz), Pa; gravity (g_x, g_z)
+// and the wall's acceleration (a_x, a_z) in m s-2.
+HOST_DEVICE inline real wall_pressure_step(real reference_density, real gravity_x, real gravity_z,
+                                           real wall_ax, real wall_az, real dx, real dz) {
+  return reference_density * ((gravity_x - wall_ax) * dx + (gravity_z - wall_az) * dz);
+}
+
+// The density of boundary particle (bx, bz) whose ghost node is (gx, gz) and
+// whose acceleration is (wall_ax, wall_az) (m s-2; 0 for a fixed wall);
 // `ghost_resolved` (if given) is set to 1 where the ghost node's density was
 // interpolated to first order (the pair rule of step 3 applies elsewhere).
 template <class Kernel>
 HOST_DEVICE real modified_dbc_density(const Kernel& kernel, const ParticleView& p, const CellGridView& grid,
-                                      position_t bx, position_t bz, position_t gx, position_t gz,
-                                      const ModifiedDbcWall& wall, unsigned char* ghost_resolved = nullptr) {
+                                      position_t bx, position_t bz, position_t gx, position_t gz, real wall_ax,
+                                      real wall_az, const ModifiedDbcWall& wall,
+                                      unsigned char* ghost_resolved = nullptr) {
   const real rho0 = wall.eos.reference_density;
   bool first_order = false;
   const real rho_g = ghost_node_density(kernel, p, grid, gx, gz, rho0, first_order);
   if (ghost_resolved) *ghost_resolved = first_order ? 1 : 0;
-  // The hydrostatic pressure step rho0 g . (r_b - r_g) as a density step (dp/drho = c^2 at rho_g).
+  // The pressure step rho0 (g - a_wall) . (r_b - r_g) as a density step (dp/drho = c^2 at rho_g).
   const real c = wall.eos.local_sound_speed(rho_g);
-  const real step = rho0 * (wall.gravity_x * real(bx - gx) + wall.gravity_z * real(bz - gz));
+  const real step =
+      wall_pressure_step(rho0, wall.gravity_x, wall.gravity_z, wall_ax, wall_az, real(bx - gx), real(bz - gz));
   return clamp_boundary_density(rho_g + step / (c * c), rho0);
 }
 
 // P_a/rho_a^2 + P_b/rho_b^2 of a fluid particle a and an mDBC wall particle b
 // in the momentum equation (seed paper eq. 7), by the wall rule of step 3;
 // `pressure_term_a` = p_a / rho_a^2 (the fluid sums hold it), `hydrostatic_step`
-// = rho0 g . (r_b - r_a), Pa.
+// = rho0 (g - a_wall) . (r_b - r_a), Pa (wall_pressure_step).
 HOST_DEVICE inline real modified_dbc_pair_pressure_term(real pressure_a, real pressure_term_a, real pressure_b,
                                                         real inverse_density_b, real hydrostatic_step) {
   const real carried = pressure_a + hydrostatic_step;

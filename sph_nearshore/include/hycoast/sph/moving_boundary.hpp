@@ -163,12 +163,17 @@ class MovingBoundary final : public PrescribedMotion {
   // PrescribedMotion: horizontal motion only; z stays at rest.
   void evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z, double* x,
                 double* z, double* vx, double* vz) override;
+  void acceleration(double t, std::size_t count, const double* rest_x, const double* rest_z, double* ax,
+                    double* az) override;
   double end_time() const override { return end_time_; }
   std::string describe() const override;
 
   // Motion of one level (row) at SPH time t in [0, end_time()].
   double displacement(std::size_t level, double t) const;
   double velocity(std::size_t level, double t) const;
+  // The slope of that piecewise-linear velocity (m s-2; constant between
+  // records, the later interval's at a record).
+  double acceleration_at(std::size_t level, double t) const;
 
   std::size_t level_count() const { return level_z_.size(); }
   double level_z(std::size_t level) const { return level_z_[level]; }

@@ -22,6 +22,10 @@ struct ParticleView {
   // mDBC only (size boundary_count): 1 where the wall particle's ghost node
   // was interpolated to first order (modified_dbc.hpp), 0 where it was not.
   const unsigned char* ghost_resolved = nullptr;
+  // mDBC only (size boundary_count): the wall particle's acceleration, m s-2
+  // (its body's PrescribedMotion::acceleration; 0 for fixed walls).
+  const real* wall_ax = nullptr;
+  const real* wall_az = nullptr;
 
   HOST_DEVICE bool is_fluid(int i) const { return i >= boundary_count; }
 };

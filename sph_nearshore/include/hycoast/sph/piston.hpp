@@ -16,10 +16,13 @@ class PistonMotion final : public PrescribedMotion {
   PistonMotion(double stroke, double period, double ramp_time);
   void evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z, double* x,
                 double* z, double* vx, double* vz) override;
+  void acceleration(double t, std::size_t count, const double* rest_x, const double* rest_z, double* ax,
+                    double* az) override;
   std::string describe() const override;
 
-  double displacement(double t) const;  // X(t), m
-  double velocity(double t) const;      // dX/dt, m s-1
+  double displacement(double t) const;        // X(t), m
+  double velocity(double t) const;            // dX/dt, m s-1
+  double acceleration_at(double t) const;     // d2X/dt2, m s-2
 
  private:
   double stroke_, period_, ramp_time_;

@@ -19,6 +19,14 @@ class PrescribedMotion {
   virtual void evaluate(double t, std::size_t count, const double* rest_x, const double* rest_z,
                         double* x, double* z, double* vx, double* vz) = 0;
 
+  // Accelerations (ax, az) at time t of the same particles, m s-2: the time
+  // derivative of the velocities `evaluate` gives (the one the displacement
+  // integrates), so that a wall's acceleration agrees with its motion. The
+  // mDBC wall condition needs it: dp/dn = rho (g - a_wall) . n (Adami, Hu &
+  // Adams 2012 eq. 27; modified_dbc.hpp step 2).
+  virtual void acceleration(double t, std::size_t count, const double* rest_x, const double* rest_z,
+                            double* ax, double* az) = 0;
+
   // Latest time it can be evaluated; the solver refuses a longer run before
   // any particle moves.
   virtual double end_time() const { return std::numeric_limits<double>::infinity(); }

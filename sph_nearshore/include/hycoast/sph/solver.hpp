@@ -166,7 +166,8 @@ class Solver : private StepStages {
   // With the CUDA backend p_ mirrors the device state: brought up to date by
   // whatever reads it on the host (refresh, particles, particle_view, energy).
   void sync_host() const;
-  void update_bodies(double t);  // moving bodies' positions and velocities at t into p_
+  void update_bodies(double t);  // moving bodies' positions and velocities at t into p_ [mDBC: and accelerations]
+  void update_wall_acceleration(double t);  // mDBC: the moving bodies' accelerations at t into wall_ax_, wall_az_
   void compute_pressure();
   void update_modified_dbc();  // boundary densities from their ghost nodes
 
@@ -177,7 +178,7 @@ class Solver : private StepStages {
   StageReductions interact(bool with_maxima) override;  // derivatives into ax_, az_, drho_
   void predict(double dt) override;
   void correct(double dt) override;
-  void bodies_moved(const ParticleArrays& host) override;
+  void bodies_moved(const ParticleArrays& host, const real* wall_ax, const real* wall_az) override;
   void damp(double dt) override;
   void relax(const RelaxationTable& table) override;
   // The relaxation zone's table at time t for a step dt, in relax_u_ ... (host arrays).
@@ -192,11 +193,14 @@ class Solver : private StepStages {
   std::vector<real> ax_, az_, drho_, viscous_rate_;
   std::vector<int> neighbours_;
   std::vector<unsigned char> ghost_resolved_;  // mDBC: ParticleView::ghost_resolved (boundary_count)
+  std::vector<real> wall_ax_, wall_az_;        // mDBC: ParticleView::wall_ax, wall_az (boundary_count)
+  const real* wall_ax_data() const { return wall_ax_.empty() ? nullptr : wall_ax_.data(); }
+  const real* wall_az_data() const { return wall_az_.empty() ? nullptr : wall_az_.data(); }
   CellList cells_;
   double smoothing_length_ = 0, mass_ = 0;
   SolverCounters counters_;
   bool fresh_ = false;  // cell list and pressures match the positions
-  std::vector<double> motion_x_, motion_z_, motion_vx_, motion_vz_;
+  std::vector<double> motion_x_, motion_z_, motion_vx_, motion_vz_, motion_ax_, motion_az_;
   std::vector<double> relax_u_, relax_keep_;  // this step's relaxation table
   std::unique_ptr<DeviceStepper> device_;  // null: the OpenMP loops
   mutable bool host_stale_ = false;        // p_ behind the device state
