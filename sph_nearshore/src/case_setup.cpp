@@ -487,6 +487,9 @@ PhysicsOptions read_physics(const CaseTable& t) {
   ph.boundary = t.choice("boundary", "dbc", {"dbc", "mdbc"}) == "dbc" ? BoundaryType::kDynamic
                                                                       : BoundaryType::kModifiedDynamic;
   ph.boundary_layers = static_cast<int>(t.integer("boundary_layers", ph.boundary_layers, 1, 8));
+  ph.no_penetration = t.boolean("no_penetration", false);
+  if (ph.no_penetration && ph.boundary != BoundaryType::kModifiedDynamic)
+    t.fail("no_penetration", "false with boundary = \"dbc\" (the correction is part of mDBC)");
   ph.reorder_interval = static_cast<int>(t.integer("reorder_interval", ph.reorder_interval, 1, 100000));
   return ph;
 }

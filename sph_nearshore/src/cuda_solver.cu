@@ -247,6 +247,13 @@ __global__ void corrector_kernel(int boundary_count, int count, bool integrate_b
   if (i < count) symplectic_correct_particle(i, boundary_count, integrate_boundary, rho0, dt, n, ax, az, drho, out);
 }
 
+// mDBC's no-penetration correction after the corrector (modified_dbc.hpp step 4).
+__global__ void no_penetration_kernel(int boundary_count, int count, real dt, ConstStateView n, const real* dvx,
+                                      const real* dvz, StateView out) {
+  const int i = boundary_count + blockIdx.x * blockDim.x + threadIdx.x;
+  if (i < count) apply_no_penetration(i, dt, n, dvx, dvz, out);
+}
+
 __global__ void damping_kernel(int boundary_count, int count, const DampingZone* zones, int zone_count,
                                double dt, const position_t* x, real* vx, real* vz) {
   const int i = boundary_count + blockIdx.x * blockDim.x + threadIdx.x;
@@ -297,6 +304,10 @@ class CudaStepper final : public DeviceStepper {
     drho_.resize(n);
     viscous_rate_.resize(n);
     neighbours_.resize(n);
+    if (physics_.no_penetration) {
+      no_penetration_vx_.resize(n);
+      no_penetration_vz_.resize(n);
+    }
     keep_.resize(n);
     cell_.resize(n);
     cell_sorted_.resize(n);
@@ -404,7 +415,11 @@ class CudaStepper final : public DeviceStepper {
     const ParticleView p = particle_view();
     const CellGridView g = grid_view();
     const int n = count_;
-    const DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
+    DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
+    if (physics_.no_penetration) {
+      d.no_penetration_vx = no_penetration_vx_.data();
+      d.no_penetration_vz = no_penetration_vz_.data();
+    }
     with_interaction(physics_, smoothing_length_, sound_speed_, [&](const auto& interaction) {
       interaction_kernel<<<blocks_for(n), kBlock>>>(interaction, p, g, d);
     });
@@ -450,6 +465,12 @@ class CudaStepper final : public DeviceStepper {
                                                      real(physics_.reference_density), real(dt), saved_view(),
                                                      ax_.data(), az_.data(), drho_.data(), state_view());
     check(cudaGetLastError(), "corrector");
+    if (physics_.no_penetration && count_ > boundary_count_) {
+      no_penetration_kernel<<<blocks_for(count_ - boundary_count_), kBlock>>>(
+          boundary_count_, count_, real(dt), saved_view(), no_penetration_vx_.data(), no_penetration_vz_.data(),
+          state_view());
+      check(cudaGetLastError(), "no-penetration");
+    }
   }
 
   void bodies_moved(const ParticleArrays& host, const real* wall_ax, const real* wall_az) override {
@@ -516,6 +537,8 @@ class CudaStepper final : public DeviceStepper {
     v.ghost_resolved = modified_dbc ? ghost_resolved_.data() : nullptr;
     v.wall_ax = modified_dbc ? wall_ax_.data() : nullptr;
     v.wall_az = modified_dbc ? wall_az_.data() : nullptr;
+    v.ghost_dx = modified_dbc ? ghost_dx_.data() : nullptr;
+    v.ghost_dz = modified_dbc ? ghost_dz_.data() : nullptr;
     return v;
   }
   CellGridView grid_view() {
@@ -627,6 +650,7 @@ class CudaStepper final : public DeviceStepper {
   DeviceArray<double> relax_u_, relax_keep_;  // this step's relaxation table
   DeviceArray<unsigned char> ghost_resolved_;  // mDBC: ParticleView::ghost_resolved
   DeviceArray<real> wall_ax_, wall_az_;        // mDBC: ParticleView::wall_ax, wall_az
+  DeviceArray<real> no_penetration_vx_, no_penetration_vz_;  // mDBC no_penetration: DerivativeView's
   DeviceArray<DampingZone> zones_;
   DeviceArray<unsigned char> temporary_;
   DeviceArray<StepReductions> reductions_device_;

@@ -18,7 +18,9 @@ std::string PhysicsOptions::describe() const {
     case DensityDiffusionType::kMolteniColagrossi: s << "delta-SPH Molteni-Colagrossi " << delta; break;
     case DensityDiffusionType::kFourtakas: s << "delta-SPH Fourtakas " << delta; break;
   }
-  s << (boundary == BoundaryType::kDynamic ? ", DBC " : ", mDBC ") << boundary_layers << " layers, coefsound " << coefsound << ", CFL " << cfl;
+  s << (boundary == BoundaryType::kDynamic ? ", DBC " : ", mDBC ") << boundary_layers << " layers";
+  if (no_penetration) s << " with no-penetration correction";
+  s << ", coefsound " << coefsound << ", CFL " << cfl;
   return s.str();
 }
 

@@ -82,6 +82,10 @@ Solver::Solver(Scene scene, ComputeBackend backend) : scene_(std::move(scene)) {
   drho_.resize(n);
   viscous_rate_.resize(n);
   neighbours_.resize(n);
+  if (ph.no_penetration) {
+    no_penetration_vx_.resize(n);
+    no_penetration_vz_.resize(n);
+  }
   if (ph.boundary == BoundaryType::kModifiedDynamic) {
     ghost_resolved_.assign(scene_.boundary_count, 0);
     wall_ax_.assign(scene_.boundary_count, real(0));  // fixed walls stay at exactly 0
@@ -109,6 +113,10 @@ void Solver::resume(ParticleArrays state, const SolverCounters& counters) {
   drho_.resize(n);
   viscous_rate_.resize(n);
   neighbours_.resize(n);
+  if (scene_.physics.no_penetration) {
+    no_penetration_vx_.resize(n);
+    no_penetration_vz_.resize(n);
+  }
   counters_ = counters;
   compute_pressure();  // a function of the density (every stage recomputes it too)
   update_wall_acceleration(counters_.time);  // those of the last stage before the checkpoint
@@ -149,6 +157,10 @@ ParticleView Solver::particle_view() const {
   v.ghost_resolved = ghost_resolved_.empty() ? nullptr : ghost_resolved_.data();
   v.wall_ax = wall_ax_data();
   v.wall_az = wall_az_data();
+  if (!wall_ax_.empty()) {
+    v.ghost_dx = scene_.ghost_dx.data();
+    v.ghost_dz = scene_.ghost_dz.data();
+  }
   return v;
 }
 
@@ -211,6 +223,10 @@ StageReductions Solver::interact(bool with_maxima) {
   const int n = particle_count();
   const int nb = boundary_count();
   DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
+  if (scene_.physics.no_penetration) {
+    d.no_penetration_vx = no_penetration_vx_.data();
+    d.no_penetration_vz = no_penetration_vz_.data();
+  }
   compute_interactions_cpu(scene_.physics, smoothing_length_, scene_.sound_speed, particle_view(),
                            cells_.view(), d);
   std::int64_t pairs = 0;
@@ -374,6 +390,15 @@ void Solver::predict(double dt) {
 
 void Solver::correct(double dt) {
   integrate(dt, [](const auto&... args) { symplectic_correct_particle(args...); });
+  if (!scene_.physics.no_penetration) return;
+  // mDBC's no-penetration correction (modified_dbc.hpp step 4) from the derivatives at t^{n+1/2}.
+  const ConstStateView kept{x0_.data(), z0_.data(), vx0_.data(), vz0_.data(), rho0_.data()};
+  const StateView state{p_.x.data(), p_.z.data(), p_.vx.data(), p_.vz.data(), p_.density.data()};
+  const real* dvx = no_penetration_vx_.data();
+  const real* dvz = no_penetration_vz_.data();
+  const int n = particle_count();
+#pragma omp parallel for schedule(static)
+  for (int i = boundary_count(); i < n; ++i) apply_no_penetration(i, real(dt), kept, dvx, dvz, state);
 }
 
 // One integrator stage over every particle, from the state kept at t^n and the

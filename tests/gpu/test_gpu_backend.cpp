@@ -283,6 +283,24 @@ TEST(CpuCudaAgreement, StillWater) { expect_same("still water", kStillWater); }
 TEST(CpuCudaAgreement, DamBreakWithOutflowAndReordering) { expect_same("dam break", kDamBreak); }
 TEST(CpuCudaAgreement, PistonAndDampingZone) { expect_same("piston", kPiston); }
 
+// A case with one more key under [physics] (`line`, e.g. "boundary = 'mdbc'").
+std::string with_physics(const char* text, const std::string& line) {
+  std::string s = text;
+  const std::string section = "[physics]\n";
+  s.insert(s.find(section) + section.size(), line + "\n");
+  return s;
+}
+// The piston under mDBC: its analytic acceleration is uploaded with its
+// motion every stage and enters the wall condition (modified_dbc.hpp step 2).
+TEST(CpuCudaAgreement, PistonWithModifiedDbc) {
+  expect_same("piston mdbc", with_physics(kPiston, "boundary = 'mdbc'").c_str());
+}
+// The dam break with mDBC's no-penetration correction (modified_dbc.hpp step
+// 4): the correction summed in the interaction, applied after the corrector.
+TEST(CpuCudaAgreement, DamBreakWithNoPenetration) {
+  expect_same("dam break no-penetration", with_physics(kDamBreak, "no_penetration = true").c_str());
+}
+
 // The coupling's moving boundary with a relaxation zone in front of it
 // (moving_boundary.hpp, relaxation_zone.hpp; mDBC): the MB's rows and the
 // zone's target table are evaluated on the host and uploaded every step, the

@@ -160,15 +160,24 @@ void expect_finite_tight_and_closed(const Watch& w, const Solver& solver, int fl
 // 0.08 m high at x = 0.70 m. The surge hits it at about 2 sqrt(gH) = 3.4 m/s,
 // a jet shoots up and over, overturns and plunges behind it, then runs up the
 // right wall and falls back; the cavity behind the obstacle fills. dp = H/30.
-std::string overtopping_case(const std::string& boundary) {
+// The [physics] keys of a boundary treatment: "dbc", "mdbc", or
+// "mdbc_no_penetration" (mDBC with the no-penetration correction,
+// modified_dbc.hpp step 4).
+std::string boundary_keys(const std::string& boundary) {
+  if (boundary == "mdbc_no_penetration") return "boundary = \"mdbc\"\nno_penetration = true\n";
+  return "boundary = \"" + boundary + "\"\n";
+}
+
+std::string overtopping_case(const std::string& boundary, double obstacle_height) {
+  std::ostringstream height;
+  height << obstacle_height;
   return R"(
 [simulation]
 dp = 0.01
 duration = 1.2
 [physics]
-boundary = ")" +
-         boundary + R"("
-boundary_layers = 3
+)" + boundary_keys(boundary) +
+         R"(boundary_layers = 3
 [domain]
 x_min = 0.0
 x_max = 1.2
@@ -176,32 +185,40 @@ wall_top = 0.9
 [seabed]
 z = 0.0
 [[structure]]
-polygon = [[0.70, 0.0], [0.76, 0.0], [0.76, 0.08], [0.70, 0.08]]
+polygon = [[0.70, 0.0], [0.76, 0.0], [0.76, )" + height.str() + R"(], [0.70, )" + height.str() + R"(]]
 [[fluid]]
 x_max = 0.4
 z_max = 0.3
 )";
 }
 
-class SphImpactOvertopping : public ::testing::TestWithParam<std::string> {};
+struct Overtopping {
+  std::string boundary;          // as overtopping_case
+  double obstacle_height = 0.08;  // m
+  std::string name;               // of the instantiation
+};
+
+class SphImpactOvertopping : public ::testing::TestWithParam<Overtopping> {};
 
 TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   omp_set_num_threads(1);
   const double H = 0.3, g = 9.81, duration = 1.2;
-  CaseSetup setup = sph_test::setup_from_text(overtopping_case(GetParam()), "overtopping.toml");
+  const double top = GetParam().obstacle_height;
+  CaseSetup setup =
+      sph_test::setup_from_text(overtopping_case(GetParam().boundary, top), "overtopping.toml");
   const long estimate = estimated_steps(setup);
   const double estimate_dt = estimated_time_step(setup);
   Solids solids;
   solids.wall_left = 0.0;
   solids.wall_right = 1.2;
   solids.bed = &setup.bed;
-  solids.structures.push_back({{0.70, 0.0}, {0.76, 0.0}, {0.76, 0.08}, {0.70, 0.08}});
+  solids.structures.push_back({{0.70, 0.0}, {0.76, 0.0}, {0.76, top}, {0.70, top}});
   Solver solver(std::move(setup.scene));
   const int fluid = solver.fluid_count();
   const double mass0 = solver.fluid_mass();
   const double released = mass0 * g * H / 2;  // potential energy of the column above the bed
   const Watch w = run_watched(solver, solids, duration, released);
-  report("overtopping " + GetParam(), w, estimate, estimate_dt);
+  report("overtopping " + GetParam().name, w, estimate, estimate_dt);
   // The jet must really go over: fluid behind the obstacle at the end.
   int behind = 0;
   const ParticleArrays& p = solver.particles();
@@ -231,12 +248,23 @@ TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
   EXPECT_GT(w.min_time_step, estimate_dt / 3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
-                         [](const auto& info) { return info.param; });
-// mDBC fails the penetration check (run it with --gtest_also_run_disabled_tests):
-// 17 particle-steps past dp/2, deepest 0.54 dp. The cause, measured (the pair
-// forces of every penetrating particle split into its own pressure term, the
-// wall's, and the fluid's; the mDBC wall density has no memory of the flow):
+INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values(Overtopping{"dbc", 0.08, "dbc"}),
+                         [](const auto& info) { return info.param.name; });
+// mDBC with the no-penetration correction (modified_dbc.hpp step 4; DualSPHysics
+// 5.4's NoPenetration): the obstacle 0.08 m high (its top at the first layer's
+// dp/2) and 0.075 m (its top dp/2 off the lattice, the first layer dp behind
+// it). Measured: 0 particle-steps past dp/2 in both, deepest 0.004 dp and
+// 0.27 dp; rho/rho0 in [0.72, 1.20] and [0.75, 1.18]; fastest 7.3 and 6.6 m/s.
+// The same cases without it fail (below).
+INSTANTIATE_TEST_SUITE_P(MdbcNoPenetration, SphImpactOvertopping,
+                         ::testing::Values(Overtopping{"mdbc_no_penetration", 0.08, "mdbc_no_penetration"},
+                                           Overtopping{"mdbc_no_penetration", 0.075, "mdbc_no_penetration_low"}),
+                         [](const auto& info) { return info.param.name; });
+// Plain mDBC fails the penetration check (run it with
+// --gtest_also_run_disabled_tests): 17 particle-steps past dp/2, deepest
+// 0.54 dp; with the 0.075 m obstacle 4068, 2.9 dp. The cause, measured (the
+// pair forces of every penetrating particle split into its own pressure term,
+// the wall's, and the fluid's; the mDBC wall density has no memory of the flow):
 // - lone particles or thin films still in tension from the jet's break-up
 //   (0.985 rho0, p_a = -4.3 kPa, no fluid neighbour) beside a wall whose
 //   ghost nodes see only them (sum V W 0.1): rho_b is clamped to rho0, p_b = 0,
@@ -251,14 +279,14 @@ INSTANTIATE_TEST_SUITE_P(Dbc, SphImpactOvertopping, ::testing::Values("dbc"),
 // its own pressure where the ghost node is not resolved: before it 115
 // particle-steps, deepest 0.71 dp. What remains are jets at resolved ghost
 // nodes (sum V W 0.45-0.59, rho_b 1.03-1.05 against 1.06-1.10 rho0). With
-// the obstacle 0.075 m high (its top dp/2 off the lattice) the rule changes
-// nothing: 4068 particle-steps (4026 before), through all three layers of the
-// right wall (2.9 dp) at the jet's impact in the corner (t = 0.66 s), where
-// the ghost nodes are resolved. The variants tried for those are in
-// modified_dbc.hpp. Without the obstacle both types pass (mDBC deepest
-// 0.38 dp before the rule).
-INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping, ::testing::Values("mdbc"),
-                         [](const auto& info) { return info.param; });
+// the obstacle 0.075 m high the rule changes nothing: 4068 particle-steps
+// (4026 before), through all three layers of the right wall (2.9 dp) at the
+// jet's impact in the corner (t = 0.66 s), where the ghost nodes are
+// resolved. Without the obstacle both types pass (mDBC deepest 0.38 dp
+// before the rule).
+INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping,
+                         ::testing::Values(Overtopping{"mdbc", 0.08, "mdbc"}, Overtopping{"mdbc", 0.075, "mdbc_low"}),
+                         [](const auto& info) { return info.param.name; });
 
 // Steep waves from a piston break on a 1:3 slope, run up over its crest and
 // hit the flume's end wall: d = 0.2 m, T = 1 s (kd = 1.04), stroke 0.1 m, so
@@ -279,8 +307,7 @@ TEST_P(SphPistonBreaking, SteepSlopeAndEndWallStayPhysical) {
 dp = 0.0133333333333
 duration = 5.0
 [physics]
-boundary = ")" + GetParam() + R"("
-[domain]
+)" + boundary_keys(GetParam()) + R"([domain]
 x_min = 0.0
 x_max = 1.9
 wall_top = 0.4
@@ -328,7 +355,7 @@ ramp = 1.0
   EXPECT_GT(w.min_time_step, estimate_dt / 3);
 }
 
-INSTANTIATE_TEST_SUITE_P(Boundaries, SphPistonBreaking, ::testing::Values("dbc", "mdbc"),
+INSTANTIATE_TEST_SUITE_P(Boundaries, SphPistonBreaking, ::testing::Values("dbc", "mdbc", "mdbc_no_penetration"),
                          [](const auto& info) { return info.param; });
 
 // A run that cannot stay physical stops cleanly. A 0.6 m column with

@@ -2,6 +2,7 @@
 // contract (exit statuses, no partial output).
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -508,6 +509,52 @@ z_max = 0.2
   EXPECT_GT(checked, 100);
   EXPECT_GT(telling, 0.9 * checked);  // the test can tell
   EXPECT_LT(worst, 1.0);
+}
+
+// The no-penetration correction (modified_dbc.hpp step 4) of a fluid particle
+// near a bed whose face is z = 0, first layer at z = -dp/2 (ghost vector
+// (0, dp)), the wall moving at w: the normal relative velocity is left alone
+// from dp/4 above the face on, stopped at the face, reflected from dp/4 below
+// it (a linear ramp between), and never touched when the particle moves away
+// from the wall; the tangential velocity is never touched; the corrected
+// component replaces the integrated one over the step.
+TEST(SphModifiedDbc, NoPenetrationStopsOrReflectsTheNormalApproachOnly) {
+  const real dp = 0.01, ghost_dz = dp;
+  const real wall_vx = 0.3, wall_vz = -0.2;  // the wall's own velocity
+  auto correction = [&](real z, real vx, real vz) {
+    NoPenetrationSums sums;
+    const real dx = 0.2 * dp, dz = z + 0.5 * dp;  // r_a - r_b
+    accumulate_no_penetration(dx, dz, dx * dx + dz * dz, vx - wall_vx, vz - wall_vz, 0, ghost_dz, dp, sums);
+    return std::array<real, 2>{sums.velocity_x(), sums.velocity_z()};
+  };
+  const real approach = -1.5;  // relative normal velocity
+  EXPECT_EQ(correction(0.3 * dp, 0.1, wall_vz + approach)[1], 0.0);  // beyond dp/4 above the face
+  EXPECT_NEAR(correction(0.0, 0.1, wall_vz + approach)[1], -approach, 1e-12);         // at the face: stopped
+  EXPECT_NEAR(correction(0.125 * dp, 0.1, wall_vz + approach)[1], -0.5 * approach, 1e-12);  // halfway
+  EXPECT_NEAR(correction(-0.3 * dp, 0.1, wall_vz + approach)[1], -2 * approach, 1e-12);  // reflected
+  EXPECT_EQ(correction(-0.3 * dp, 0.1, wall_vz - approach)[1], 0.0);  // moving away: nothing
+  EXPECT_EQ(correction(-0.3 * dp, 0.1, wall_vz + approach)[0], 0.0);  // tangential: nothing
+  // Only first-layer wall particles within 1.25 dp count.
+  NoPenetrationSums far;
+  accumulate_no_penetration(0, 1.3 * dp, 1.69 * dp * dp, 0, approach, 0, ghost_dz, dp, far);
+  NoPenetrationSums deep;
+  accumulate_no_penetration(0, 0.2 * dp, 0.04 * dp * dp, 0, approach, 0, 3 * dp, dp, deep);  // second layer
+  EXPECT_EQ(far.count_z + deep.count_z, 0);
+  // A face off the lattice (a structure's top dp, not dp/2, above its first
+  // layer: ghost vector 2 dp): the same ramp in the distance to the face.
+  NoPenetrationSums offset;
+  accumulate_no_penetration(0, 1.0 * dp, dp * dp, 0, approach, 0, 2 * dp, dp, offset);  // at the face
+  EXPECT_NEAR(offset.velocity_z(), -approach, 1e-12);
+  // The corrector's replacement: v^{n+1}_z = v^n_z + delta v, z^{n+1} = z^n + dt v^{n+1}_z; x as integrated.
+  position_t x0 = 1.0, z0 = 0.0, x1 = 1.01, z1 = -0.001;
+  real vx0 = 0.4, vz0 = -1.0, rho0 = 1000, vx1 = 0.41, vz1 = -1.1, rho1 = 1001;
+  const real dvx = 0, dvz = 1.0;
+  apply_no_penetration(0, 0.001, ConstStateView{&x0, &z0, &vx0, &vz0, &rho0}, &dvx, &dvz,
+                       StateView{&x1, &z1, &vx1, &vz1, &rho1});
+  EXPECT_EQ(vz1, vz0 + dvz);
+  EXPECT_EQ(z1, z0 + 0.001 * vz1);
+  EXPECT_EQ(vx1, real(0.41));
+  EXPECT_EQ(x1, position_t(1.01));
 }
 
 TEST(SphOutput, SnapshotAndCollection) {

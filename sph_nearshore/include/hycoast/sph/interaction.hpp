@@ -16,9 +16,12 @@
 //
 // Each particle gathers its own sums (no scatter, no atomics): the result is
 // bit-identical for any thread count and on the GPU (one thread per particle).
+// With kNoPenetration (mDBC only) a fluid particle also sums the velocity
+// correction of modified_dbc.hpp step 4 over its first-layer wall neighbours.
+//
 // The template parameters are the effects a case enables; a disabled one
-// (NoDensityDiffusion, kBoundaryViscosity = false, kModifiedDbc = false)
-// leaves no branch behind.
+// (NoDensityDiffusion, kBoundaryViscosity = false, kModifiedDbc = false,
+// kNoPenetration = false) leaves no branch behind.
 #pragma once
 
 #include <cmath>
@@ -35,8 +38,10 @@
 
 namespace hycoast::sph {
 
-template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity, bool kModifiedDbc>
+template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity, bool kModifiedDbc,
+          bool kNoPenetration = false>
 struct Interaction {
+  static_assert(kModifiedDbc || !kNoPenetration, "the no-penetration correction is part of mDBC");
   Kernel kernel;
   Viscosity viscosity;
   Diffusion diffusion;
@@ -44,6 +49,7 @@ struct Interaction {
   real boundary_viscosity_factor = 1;  // nu_b: scales the viscosity of fluid-boundary pairs
   real eta2 = 0;                       // 0.01 h^2
   real gravity_x = 0, gravity_z = -9.81;
+  real particle_spacing = 0;  // dp, m (the no-penetration correction's distances)
 
   // Sums of one fluid particle over its neighbours.
   struct FluidSums {
@@ -55,6 +61,7 @@ struct Interaction {
     real support2;
     real ax = 0, az = 0, drho = 0, viscous_rate = 0;
     int neighbours = 0;
+    NoPenetrationSums no_penetration{};  // kNoPenetration only
 
     HOST_DEVICE void operator()(int b) {
       if (b == a) return;
@@ -93,9 +100,12 @@ struct Interaction {
       if (p.is_fluid(b)) {
         in.viscosity.accumulate(pair, m, rhoa, rhob, sound_a, sound_b, real(1), ax, az);
         drho += in.diffusion.term(pair, m, rhoa, rhob, real(0.5) * (sound_a + sound_b));
-      } else if (kBoundaryViscosity) {
-        in.viscosity.accumulate(pair, m, rhoa, rhob, sound_a, sound_b,
-                                in.boundary_viscosity_factor, ax, az);
+      } else {
+        if (kBoundaryViscosity)
+          in.viscosity.accumulate(pair, m, rhoa, rhob, sound_a, sound_b, in.boundary_viscosity_factor, ax, az);
+        if (kNoPenetration)
+          accumulate_no_penetration(pair.dx, pair.dz, pair.distance2, pair.dvx, pair.dvz, real(p.ghost_dx[b]),
+                                    real(p.ghost_dz[b]), in.particle_spacing, no_penetration);
       }
     }
   };
@@ -134,6 +144,10 @@ struct Interaction {
       out.drho[a] = sums.drho;
       out.viscous_rate[a] = sums.viscous_rate;
       out.neighbour_count[a] = sums.neighbours;
+      if (kNoPenetration) {
+        out.no_penetration_vx[a] = sums.no_penetration.velocity_x();
+        out.no_penetration_vz[a] = sums.no_penetration.velocity_z();
+      }
     } else {
       BoundarySums sums{*this, p, p.x[a], p.z[a], p.vx[a], p.vz[a], support * support};
       grid.for_each_neighbour(p.x[a], p.z[a], sums);

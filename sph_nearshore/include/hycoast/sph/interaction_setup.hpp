@@ -3,6 +3,7 @@
 // loop and the CUDA backend.
 #pragma once
 
+#include <cmath>
 #include <type_traits>
 #include <utility>
 
@@ -11,10 +12,11 @@
 
 namespace hycoast::sph {
 
-template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity, bool kModifiedDbc>
-Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc> make_interaction(
+template <class Kernel, class Viscosity, class Diffusion, bool kBoundaryViscosity, bool kModifiedDbc,
+          bool kNoPenetration>
+Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc, kNoPenetration> make_interaction(
     const PhysicsOptions& physics, double smoothing_length, double sound_speed) {
-  Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc> in;
+  Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc, kNoPenetration> in;
   const real h = real(smoothing_length);
   const real eta2 = real(0.01) * h * h;
   in.kernel = Kernel::make(h);
@@ -23,6 +25,7 @@ Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc> make
   in.eta2 = eta2;
   in.gravity_x = 0;
   in.gravity_z = real(-physics.gravity);
+  in.particle_spacing = real(smoothing_length / (physics.coefh * std::sqrt(2.0)));  // h = coefh sqrt(2) dp
   if constexpr (std::is_same_v<Viscosity, ArtificialViscosity>) {
     in.viscosity = {real(physics.alpha), h};
   } else {
@@ -40,10 +43,12 @@ Interaction<Kernel, Viscosity, Diffusion, kBoundaryViscosity, kModifiedDbc> make
 namespace detail {
 template <class K, class V, class D, bool BV, class F>
 void with_boundary_type(const PhysicsOptions& physics, double h, double c0, F&& f) {
-  if (physics.boundary == BoundaryType::kModifiedDynamic)
-    f(make_interaction<K, V, D, BV, true>(physics, h, c0));
+  if (physics.boundary == BoundaryType::kModifiedDynamic && physics.no_penetration)
+    f(make_interaction<K, V, D, BV, true, true>(physics, h, c0));
+  else if (physics.boundary == BoundaryType::kModifiedDynamic)
+    f(make_interaction<K, V, D, BV, true, false>(physics, h, c0));
   else
-    f(make_interaction<K, V, D, BV, false>(physics, h, c0));
+    f(make_interaction<K, V, D, BV, false, false>(physics, h, c0));
 }
 template <class K, class V, class D, class F>
 void with_boundary_viscosity(const PhysicsOptions& physics, double h, double c0, F&& f) {

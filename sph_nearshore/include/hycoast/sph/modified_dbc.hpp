@@ -81,7 +81,9 @@
 //    its ghost nodes are resolved (sum V W 0.45-0.59) but still read
 //    1.03-1.05 rho0 against the jet's 1.06-1.10 rho0; with the obstacle
 //    0.075 m high, the corner impact at resolved ghost nodes, unchanged
-//    (4068 particle-steps, 2.9 dp). Not solved.
+//    (4068 particle-steps, 2.9 dp). Not solved by the pressure: the
+//    no-penetration correction of step 4 (below, with the functions) holds
+//    both (0 particle-steps past dp/2, deepest 0.004 dp and 0.27 dp).
 #pragma once
 
 #include <cmath>
@@ -198,6 +200,78 @@ HOST_DEVICE inline real modified_dbc_pair_pressure_term(real pressure_a, real pr
   const real carried = pressure_a + hydrostatic_step;
   const real wall = carried > pressure_b ? carried : pressure_b;
   return pressure_term_a + wall * inverse_density_b * inverse_density_b;
+}
+
+// 4. No-penetration velocity correction (option `no_penetration`, mDBC
+//    only; DualSPHysics 5.4's mDBC "NoPenetration": ComputeNoPenVel in
+//    JSphCpu.cpp and its use in the Verlet/symplectic update; the wall's
+//    impermeability u . n = u_wall . n, which the pressure of steps 1-3
+//    imposes only as far as the ghost node reads the impact: it under-reads
+//    the thin jets of the second kind above). A fluid particle a within
+//    1.25 dp of a wall particle b of the layer next to the wall face (|n_b|
+//    <= 2 dp, n_b = r_ghost - r_b, twice b's distance to the face; the corner
+//    particle's diagonal included) and closer to that face than dp/4
+//    (d = n . (r_a - r_b) - |n_b| / 2, n the unit normal), moving towards it
+//    along a component k (dv_k n_k < 0, dv = v_a - v_b), gets
+//      delta v_k = -f dv_k n_k^2,  f = min(2, 1 - 4 d / dp),
+//    averaged over such b: f ramps from 0 at dp/4 in front of the face
+//    through 1 at the face (the normal approach stopped) to 2 from dp/4
+//    behind it (reflected). This is DualSPHysics' ramp, f = 3 - 4 max(r, 1/4)
+//    with r the normal distance over |n_b| = dp, for a face at dp/2 from the
+//    first layer; written with the distance to the face it also holds where
+//    a structure's face is off the lattice (the first layer up to dp behind
+//    it: the overtopping test's 0.075 m obstacle, whose top layer the
+//    |n_b| < 1.75 dp of DualSPHysics leaves out). (DualSPHysics computes r as
+//    |dr_k / n_k| with the unit normal, in metres, so that below 0.25 m,
+//    every laboratory case, its f is 2 wherever it acts.) In the corrector
+//    (apply_no_penetration) the corrected component replaces the integrated
+//    one: v^{n+1}_k = v^n_k + delta v_k, x^{n+1}_k = x^n_k + dt v^{n+1}_k, as
+//    DualSPHysics does.
+struct NoPenetrationSums {
+  real shift_x = 0, shift_z = 0;
+  int count_x = 0, count_z = 0;
+
+  HOST_DEVICE real velocity_x() const { return count_x > 0 ? shift_x / real(count_x) : real(0); }
+  HOST_DEVICE real velocity_z() const { return count_z > 0 ? shift_z / real(count_z) : real(0); }
+};
+
+HOST_DEVICE inline void accumulate_no_penetration_component(real dv, real normal, real factor, real& shift,
+                                                           int& count) {
+  if (!(std::fabs(normal) > real(1e-3)) || !(dv * normal < real(0))) return;
+  shift -= factor * dv * normal * normal;
+  ++count;
+}
+
+// One fluid-wall pair: r_ab = (dx, dz), v_ab = (dvx, dvz), b's ghost vector
+// n_b = (ghost_dx, ghost_dz), dp the particle spacing.
+HOST_DEVICE inline void accumulate_no_penetration(real dx, real dz, real distance2, real dvx, real dvz,
+                                                  real ghost_dx, real ghost_dz, real particle_spacing,
+                                                  NoPenetrationSums& s) {
+  const real dp = particle_spacing;
+  if (!(distance2 < real(1.5625) * dp * dp)) return;  // 1.25 dp
+  const real length = std::sqrt(ghost_dx * ghost_dx + ghost_dz * ghost_dz);
+  if (!(length > real(0)) || !(length <= real(2.000001) * dp)) return;  // the layer next to the face
+  const real nx = ghost_dx / length, nz = ghost_dz / length;
+  const real face_distance = nx * dx + nz * dz - real(0.5) * length;
+  if (!(face_distance < real(0.25) * dp)) return;
+  const real ramp = real(1) - real(4) * face_distance / dp;
+  const real factor = ramp < real(2) ? ramp : real(2);
+  accumulate_no_penetration_component(dvx, nx, factor, s.shift_x, s.count_x);
+  accumulate_no_penetration_component(dvz, nz, factor, s.shift_z, s.count_z);
+}
+
+// After the corrector of fluid particle i (`n` the state at t^n, `out` at
+// t^{n+1}): the corrected components replace the integrated ones.
+HOST_DEVICE inline void apply_no_penetration(int i, real dt, const ConstStateView& n, const real* dvx,
+                                             const real* dvz, const StateView& out) {
+  if (dvx[i] != real(0)) {
+    out.vx[i] = n.vx[i] + dvx[i];
+    out.x[i] = n.x[i] + dt * out.vx[i];
+  }
+  if (dvz[i] != real(0)) {
+    out.vz[i] = n.vz[i] + dvz[i];
+    out.z[i] = n.z[i] + dt * out.vz[i];
+  }
 }
 
 }  // namespace hycoast::sph

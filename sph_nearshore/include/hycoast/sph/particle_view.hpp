@@ -26,6 +26,9 @@ struct ParticleView {
   // (its body's PrescribedMotion::acceleration; 0 for fixed walls).
   const real* wall_ax = nullptr;
   const real* wall_az = nullptr;
+  // mDBC only (size boundary_count): the ghost vector r_ghost - r_b (Scene::ghost_dx, ghost_dz), m.
+  const double* ghost_dx = nullptr;
+  const double* ghost_dz = nullptr;
 
   HOST_DEVICE bool is_fluid(int i) const { return i >= boundary_count; }
 };
@@ -37,6 +40,10 @@ struct DerivativeView {
   real* drho = nullptr;      // kg m-3 s-1
   real* viscous_rate = nullptr;  // max_b |h v_ab . r_ab / (r_ab^2 + eta^2)|, s-1 (time step)
   int* neighbour_count = nullptr;  // pairs inside the support, for the interaction rate
+  // mDBC with no_penetration only: the fluid's velocity correction of
+  // modified_dbc.hpp step 4 (m s-1; 0 where none), applied by the corrector.
+  real* no_penetration_vx = nullptr;
+  real* no_penetration_vz = nullptr;
 };
 
 }  // namespace hycoast::sph

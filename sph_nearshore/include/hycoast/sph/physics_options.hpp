@@ -31,6 +31,9 @@ struct PhysicsOptions {
   double delta = 0.1;                 // density diffusion coefficient
   BoundaryType boundary = BoundaryType::kDynamic;
   int boundary_layers = 3;            // layers of boundary particles on every wall
+  // mDBC only: the no-penetration velocity correction near the first wall
+  // layer (modified_dbc.hpp step 4; DualSPHysics 5.4's NoPenetration).
+  bool no_penetration = false;
   int reorder_interval = 50;          // steps between reorderings of the fluid by cell
 
   // "Wendland C2 kernel, artificial viscosity alpha 0.01 (boundary x1), ..." for the summary.

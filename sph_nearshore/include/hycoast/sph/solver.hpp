@@ -192,6 +192,7 @@ class Solver : private StepStages {
   std::vector<real> vx0_, vz0_, rho0_;
   std::vector<real> ax_, az_, drho_, viscous_rate_;
   std::vector<int> neighbours_;
+  std::vector<real> no_penetration_vx_, no_penetration_vz_;  // mDBC no_penetration: DerivativeView's
   std::vector<unsigned char> ghost_resolved_;  // mDBC: ParticleView::ghost_resolved (boundary_count)
   std::vector<real> wall_ax_, wall_az_;        // mDBC: ParticleView::wall_ax, wall_az (boundary_count)
   const real* wall_ax_data() const { return wall_ax_.empty() ? nullptr : wall_ax_.data(); }
