@@ -235,6 +235,9 @@ TEST(SphCase, ErrorsNameTheFieldAndWhatWasExpected) {
   bad_bed.replace(bad_bed.find("z = 0.0"), 7, "file = \"no_such_bed.txt\"");
   EXPECT_NE(message(bad_bed).find("no_such_bed.txt"), std::string::npos);
   EXPECT_NE(message(t + "[physics]\nkernel = \"gauss\"\n").find("physics.kernel"), std::string::npos);
+  // The no-penetration correction is part of mDBC.
+  EXPECT_NE(message(t + "[physics]\nno_penetration = true\n").find("physics.no_penetration"), std::string::npos);
+  EXPECT_EQ(message(t + "[physics]\nboundary = \"mdbc\"\nno_penetration = true\n"), "no error");
 }
 
 TEST(SphCase, SlopingBedFromATwoColumnFile) {
