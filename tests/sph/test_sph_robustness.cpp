@@ -198,6 +198,8 @@ struct Overtopping {
   std::string name;               // of the instantiation
 };
 
+void PrintTo(const Overtopping& o, std::ostream* os) { *os << o.name; }  // gtest's and ctest's names
+
 class SphImpactOvertopping : public ::testing::TestWithParam<Overtopping> {};
 
 TEST_P(SphImpactOvertopping, StaysPhysicalThroughImpactJetAndPlunge) {
@@ -292,11 +294,15 @@ INSTANTIATE_TEST_SUITE_P(DISABLED_Mdbc, SphImpactOvertopping,
 // hit the flume's end wall: d = 0.2 m, T = 1 s (kd = 1.04), stroke 0.1 m, so
 // H = 0.10 m by Biesel (H/d = 0.5, H/L = 0.085, Iribarren number 1.3:
 // plunging; run-up above the crest at +0.033 m). dp = d/15, four waves after
-// a 1 s ramp, both boundary types. The paddle must never pass through the
-// fluid. Measured: rho/rho0 in [0.939, 1.068] (dbc) and [0.921, 1.106]
-// (mdbc), fastest particle 2.1 and 2.9 m/s (0.15 and 0.21 c0), deepest
-// centre past a face 0 and 0.29 dp, 35-37 of 1350 particles over the crest
-// at the end, steps within 5 % of --estimate's.
+// a 1 s ramp; DBC, mDBC (the paddle's acceleration in its wall condition,
+// modified_dbc.hpp step 2) and mDBC with the no-penetration correction (step
+// 4: the moving paddle's velocity in it). The paddle must never pass through
+// the fluid. Measured: rho/rho0 in [0.939, 1.068] (dbc), [0.893, 1.087]
+// (mdbc) and [0.904, 1.090] (no-penetration), fastest particle 2.1, 3.0 and
+// 2.2 m/s (0.15-0.21 c0), deepest centre past a face 0, 0.20 dp and 0,
+// 33-37 of 1350 particles over the crest at the end, steps within 6 % of
+// --estimate's. (mDBC before the paddle's acceleration: [0.921, 1.106],
+// 2.9 m/s, 0.29 dp.)
 class SphPistonBreaking : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(SphPistonBreaking, SteepSlopeAndEndWallStayPhysical) {

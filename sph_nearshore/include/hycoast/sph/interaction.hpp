@@ -17,7 +17,7 @@
 // Each particle gathers its own sums (no scatter, no atomics): the result is
 // bit-identical for any thread count and on the GPU (one thread per particle).
 // With kNoPenetration (mDBC only) a fluid particle also sums the velocity
-// correction of modified_dbc.hpp step 4 over its first-layer wall neighbours.
+// correction of modified_dbc.hpp step 4 over the wall particles next to a face.
 //
 // The template parameters are the effects a case enables; a disabled one
 // (NoDensityDiffusion, kBoundaryViscosity = false, kModifiedDbc = false,
