@@ -82,10 +82,20 @@ Solver::Solver(Scene scene, ComputeBackend backend) : scene_(std::move(scene)) {
   drho_.resize(n);
   viscous_rate_.resize(n);
   neighbours_.resize(n);
-  if (ph.boundary == BoundaryType::kModifiedDynamic) ghost_resolved_.assign(scene_.boundary_count, 0);
+  if (ph.no_penetration) {
+    no_penetration_vx_.resize(n);
+    no_penetration_vz_.resize(n);
+  }
+  if (ph.boundary == BoundaryType::kModifiedDynamic) {
+    ghost_resolved_.assign(scene_.boundary_count, 0);
+    wall_ax_.assign(scene_.boundary_count, real(0));  // fixed walls stay at exactly 0
+    wall_az_.assign(scene_.boundary_count, real(0));
+  }
   update_bodies(0.0);
-  if (backend == ComputeBackend::kCuda)
+  if (backend == ComputeBackend::kCuda) {
     device_ = make_cuda_stepper(scene_, p_, cells_.view(), smoothing_length_, mass_);
+    device_->bodies_moved(p_, wall_ax_data(), wall_az_data());
+  }
 }
 
 Solver::~Solver() = default;
@@ -103,14 +113,20 @@ void Solver::resume(ParticleArrays state, const SolverCounters& counters) {
   drho_.resize(n);
   viscous_rate_.resize(n);
   neighbours_.resize(n);
+  if (scene_.physics.no_penetration) {
+    no_penetration_vx_.resize(n);
+    no_penetration_vz_.resize(n);
+  }
   counters_ = counters;
   compute_pressure();  // a function of the density (every stage recomputes it too)
+  update_wall_acceleration(counters_.time);  // those of the last stage before the checkpoint
   fresh_ = false;
   host_stale_ = false;
   if (device_) {
     // The particle count may have shrunk since construction: a new device state.
     device_.reset();
     device_ = make_cuda_stepper(scene_, p_, cells_.view(), smoothing_length_, mass_);
+    device_->bodies_moved(p_, wall_ax_data(), wall_az_data());
   }
 }
 
@@ -139,6 +155,12 @@ ParticleView Solver::particle_view() const {
   v.density = p_.density.data();
   v.pressure = p_.pressure.data();
   v.ghost_resolved = ghost_resolved_.empty() ? nullptr : ghost_resolved_.data();
+  v.wall_ax = wall_ax_data();
+  v.wall_az = wall_az_data();
+  if (!wall_ax_.empty()) {
+    v.ghost_dx = scene_.ghost_dx.data();
+    v.ghost_dz = scene_.ghost_dz.data();
+  }
   return v;
 }
 
@@ -181,7 +203,8 @@ void Solver::update_modified_dbc() {
 #pragma omp parallel for schedule(static)
     for (int b = 0; b < nb; ++b)
       density[b] = modified_dbc_density(kernel, view, grid, view.x[b], view.z[b], view.x[b] + gdx[b],
-                                        view.z[b] + gdz[b], wall, resolved + b);
+                                        view.z[b] + gdz[b], view.wall_ax[b], view.wall_az[b], wall,
+                                        resolved + b);
   });
 }
 
@@ -200,6 +223,10 @@ StageReductions Solver::interact(bool with_maxima) {
   const int n = particle_count();
   const int nb = boundary_count();
   DerivativeView d{ax_.data(), az_.data(), drho_.data(), viscous_rate_.data(), neighbours_.data()};
+  if (scene_.physics.no_penetration) {
+    d.no_penetration_vx = no_penetration_vx_.data();
+    d.no_penetration_vz = no_penetration_vz_.data();
+  }
   compute_interactions_cpu(scene_.physics, smoothing_length_, scene_.sound_speed, particle_view(),
                            cells_.view(), d);
   std::int64_t pairs = 0;
@@ -235,6 +262,25 @@ void Solver::update_bodies(double t) {
       p_.z[i] = motion_z_[k];
       p_.vx[i] = real(motion_vx_[k]);
       p_.vz[i] = real(motion_vz_[k]);
+    }
+  }
+  update_wall_acceleration(t);
+}
+
+// Under mDBC the wall condition needs the walls' accelerations (modified_dbc.hpp
+// step 2); fixed walls keep the zeros they were given.
+void Solver::update_wall_acceleration(double t) {
+  if (wall_ax_.empty()) return;
+  for (Body& body : scene_.bodies) {
+    if (!body.motion) continue;
+    const std::size_t count = body.rest_x.size();
+    motion_ax_.resize(count);
+    motion_az_.resize(count);
+    body.motion->acceleration(t, count, body.rest_x.data(), body.rest_z.data(), motion_ax_.data(),
+                              motion_az_.data());
+    for (std::size_t k = 0; k < count; ++k) {
+      wall_ax_[body.begin + k] = real(motion_ax_[k]);
+      wall_az_[body.begin + k] = real(motion_az_[k]);
     }
   }
 }
@@ -344,6 +390,15 @@ void Solver::predict(double dt) {
 
 void Solver::correct(double dt) {
   integrate(dt, [](const auto&... args) { symplectic_correct_particle(args...); });
+  if (!scene_.physics.no_penetration) return;
+  // mDBC's no-penetration correction (modified_dbc.hpp step 4) from the derivatives at t^{n+1/2}.
+  const ConstStateView kept{x0_.data(), z0_.data(), vx0_.data(), vz0_.data(), rho0_.data()};
+  const StateView state{p_.x.data(), p_.z.data(), p_.vx.data(), p_.vz.data(), p_.density.data()};
+  const real* dvx = no_penetration_vx_.data();
+  const real* dvz = no_penetration_vz_.data();
+  const int n = particle_count();
+#pragma omp parallel for schedule(static)
+  for (int i = boundary_count(); i < n; ++i) apply_no_penetration(i, real(dt), kept, dvx, dvz, state);
 }
 
 // One integrator stage over every particle, from the state kept at t^n and the
@@ -363,8 +418,9 @@ void Solver::integrate(double dt, ParticleStage stage) {
   fresh_ = false;
 }
 
-// On the CPU the moving bodies were written into the state itself.
-void Solver::bodies_moved(const ParticleArrays&) {}
+// On the CPU the moving bodies were written into the state itself (and their
+// accelerations into wall_ax_, wall_az_).
+void Solver::bodies_moved(const ParticleArrays&, const real*, const real*) {}
 
 // One symplectic step (symplectic.hpp), the same sequence for every backend:
 // only the stages differ (this class's OpenMP loops, or the CUDA kernels).
@@ -407,14 +463,14 @@ void Solver::step(double max_dt) {
   // Predictor to t^{n+1/2}, the moving bodies there.
   stages.predict(dt);
   update_bodies(counters_.time + 0.5 * dt);
-  stages.bodies_moved(p_);
+  stages.bodies_moved(p_, wall_ax_data(), wall_az_data());
 
   // Stage 2: derivatives at t^{n+1/2}, corrector, moving bodies, damping and
   // relaxation at t^{n+1}.
   const StageReductions second = stages.interact(false);
   stages.correct(dt);
   update_bodies(counters_.time + dt);
-  stages.bodies_moved(p_);
+  stages.bodies_moved(p_, wall_ax_data(), wall_az_data());
   stages.damp(dt);
   if (scene_.relaxation) stages.relax(relaxation_table(counters_.time + dt, dt));
 

@@ -17,10 +17,15 @@
 //    and without that rule.)
 // 2. Ghost node to boundary particle: the pressure is carried along the wall
 //    normal with the hydrostatic gradient only,
-//      p_b = p_g + rho0 g . (r_b - r_g)
+//      p_b = p_g + rho0 (g - a_wall) . (r_b - r_g)
 //    (the wall condition dp/dn = rho (g - a_wall) . n of Adami, Hu & Adams
-//    2012, J. Comput. Phys. 231, eq. 27, for a fixed wall; DualSPHysics'
-//    mDBC2 "pressure cloning"), written as a density through the Tait
+//    2012, J. Comput. Phys. 231, eq. 27; a_wall the wall particle's
+//    acceleration, PrescribedMotion::acceleration, 0 for a fixed wall, where
+//    the expression is the fixed wall's bit for bit; DualSPHysics' mDBC2
+//    "pressure cloning", Mdbc2PressClone, uses the same g - a). A piston or
+//    the coupling's moving boundary accelerating at 7-10 % of g, with its
+//    ghost nodes up to 2 x 3 dp away, would otherwise be off by
+//    rho0 a_wall . (r_b - r_g)), written as a density through the Tait
 //    equation linearised at rho_g. English et al. (2022) extrapolated with the
 //    SPH density gradient, rho_b = rho_g + (r_b - r_g) . grad rho; in an
 //    impact that gradient is large, and a corner particle lies up to 7 dp
@@ -59,7 +64,7 @@
 //    mirrors the fluid before it; Colagrossi & Landrini 2003, J. Comput.
 //    Phys. 191; Marrone et al. 2011, Comput. Methods Appl. Mech. Engrg. 200,
 //    whose fixed ghost particles mDBC's boundary particles are):
-//      P_b = max(p_b, p_a + rho0 g . (r_b - r_a)).
+//      P_b = max(p_b, p_a + rho0 (g - a_wall) . (r_b - r_a)).
 //    Where a is in tension the carried value is below p_b >= 0 and nothing
 //    changes. Where the ghost node is resolved, p_b stands: applied there as
 //    well, the rule held that dam break (deepest 0.41 dp) but, without
@@ -76,7 +81,9 @@
 //    its ghost nodes are resolved (sum V W 0.45-0.59) but still read
 //    1.03-1.05 rho0 against the jet's 1.06-1.10 rho0; with the obstacle
 //    0.075 m high, the corner impact at resolved ghost nodes, unchanged
-//    (4068 particle-steps, 2.9 dp). Not solved.
+//    (4068 particle-steps, 2.9 dp). Not solved by the pressure: the
+//    no-penetration correction of step 4 (below, with the functions) holds
+//    both (0 particle-steps past dp/2, deepest 0.004 dp and 0.27 dp).
 #pragma once
 
 #include <cmath>
@@ -156,32 +163,115 @@ HOST_DEVICE real ghost_node_density(const Kernel& kernel, const ParticleView& p,
          det;
 }
 
-// The density of boundary particle (bx, bz) whose ghost node is (gx, gz);
+// The pressure step of the wall condition (step 2) from a point to another
+// `dx`, `dz` (m) away: rho0 (g - a_wall) . (dx, dz), Pa; gravity (g_x, g_z)
+// and the wall's acceleration (a_x, a_z) in m s-2.
+HOST_DEVICE inline real wall_pressure_step(real reference_density, real gravity_x, real gravity_z,
+                                           real wall_ax, real wall_az, real dx, real dz) {
+  return reference_density * ((gravity_x - wall_ax) * dx + (gravity_z - wall_az) * dz);
+}
+
+// The density of boundary particle (bx, bz) whose ghost node is (gx, gz) and
+// whose acceleration is (wall_ax, wall_az) (m s-2; 0 for a fixed wall);
 // `ghost_resolved` (if given) is set to 1 where the ghost node's density was
 // interpolated to first order (the pair rule of step 3 applies elsewhere).
 template <class Kernel>
 HOST_DEVICE real modified_dbc_density(const Kernel& kernel, const ParticleView& p, const CellGridView& grid,
-                                      position_t bx, position_t bz, position_t gx, position_t gz,
-                                      const ModifiedDbcWall& wall, unsigned char* ghost_resolved = nullptr) {
+                                      position_t bx, position_t bz, position_t gx, position_t gz, real wall_ax,
+                                      real wall_az, const ModifiedDbcWall& wall,
+                                      unsigned char* ghost_resolved = nullptr) {
   const real rho0 = wall.eos.reference_density;
   bool first_order = false;
   const real rho_g = ghost_node_density(kernel, p, grid, gx, gz, rho0, first_order);
   if (ghost_resolved) *ghost_resolved = first_order ? 1 : 0;
-  // The hydrostatic pressure step rho0 g . (r_b - r_g) as a density step (dp/drho = c^2 at rho_g).
+  // The pressure step rho0 (g - a_wall) . (r_b - r_g) as a density step (dp/drho = c^2 at rho_g).
   const real c = wall.eos.local_sound_speed(rho_g);
-  const real step = rho0 * (wall.gravity_x * real(bx - gx) + wall.gravity_z * real(bz - gz));
+  const real step =
+      wall_pressure_step(rho0, wall.gravity_x, wall.gravity_z, wall_ax, wall_az, real(bx - gx), real(bz - gz));
   return clamp_boundary_density(rho_g + step / (c * c), rho0);
 }
 
 // P_a/rho_a^2 + P_b/rho_b^2 of a fluid particle a and an mDBC wall particle b
 // in the momentum equation (seed paper eq. 7), by the wall rule of step 3;
 // `pressure_term_a` = p_a / rho_a^2 (the fluid sums hold it), `hydrostatic_step`
-// = rho0 g . (r_b - r_a), Pa.
+// = rho0 (g - a_wall) . (r_b - r_a), Pa (wall_pressure_step).
 HOST_DEVICE inline real modified_dbc_pair_pressure_term(real pressure_a, real pressure_term_a, real pressure_b,
                                                         real inverse_density_b, real hydrostatic_step) {
   const real carried = pressure_a + hydrostatic_step;
   const real wall = carried > pressure_b ? carried : pressure_b;
   return pressure_term_a + wall * inverse_density_b * inverse_density_b;
+}
+
+// 4. No-penetration velocity correction (option `no_penetration`, mDBC
+//    only; DualSPHysics 5.4's mDBC "NoPenetration": ComputeNoPenVel in
+//    JSphCpu.cpp and its use in the Verlet/symplectic update; the wall's
+//    impermeability u . n = u_wall . n, which the pressure of steps 1-3
+//    imposes only as far as the ghost node reads the impact: it under-reads
+//    the thin jets of the second kind above). A fluid particle a within
+//    1.25 dp of a wall particle b of the layer next to the wall face (|n_b|
+//    <= 2 dp, n_b = r_ghost - r_b, twice b's distance to the face; the corner
+//    particle's diagonal included) and closer to that face than dp/4
+//    (d = n . (r_a - r_b) - |n_b| / 2, n the unit normal), moving towards it
+//    along a component k (dv_k n_k < 0, dv = v_a - v_b), gets
+//      delta v_k = -f dv_k n_k^2,  f = min(2, 1 - 4 d / dp),
+//    averaged over such b: f ramps from 0 at dp/4 in front of the face
+//    through 1 at the face (the normal approach stopped) to 2 from dp/4
+//    behind it (reflected). This is DualSPHysics' ramp, f = 3 - 4 max(r, 1/4)
+//    with r the normal distance over |n_b| = dp, for a face at dp/2 from the
+//    first layer; written with the distance to the face it also holds where
+//    a structure's face is off the lattice (the first layer up to dp behind
+//    it: the overtopping test's 0.075 m obstacle, whose top layer the
+//    |n_b| < 1.75 dp of DualSPHysics leaves out). (DualSPHysics computes r as
+//    |dr_k / n_k| with the unit normal, in metres, so that below 0.25 m,
+//    every laboratory case, its f is 2 wherever it acts.) In the corrector
+//    (apply_no_penetration) the corrected component replaces the integrated
+//    one: v^{n+1}_k = v^n_k + delta v_k, x^{n+1}_k = x^n_k + dt v^{n+1}_k, as
+//    DualSPHysics does.
+struct NoPenetrationSums {
+  real shift_x = 0, shift_z = 0;
+  int count_x = 0, count_z = 0;
+
+  HOST_DEVICE real velocity_x() const { return count_x > 0 ? shift_x / real(count_x) : real(0); }
+  HOST_DEVICE real velocity_z() const { return count_z > 0 ? shift_z / real(count_z) : real(0); }
+};
+
+HOST_DEVICE inline void accumulate_no_penetration_component(real dv, real normal, real factor, real& shift,
+                                                           int& count) {
+  if (!(std::fabs(normal) > real(1e-3)) || !(dv * normal < real(0))) return;
+  shift -= factor * dv * normal * normal;
+  ++count;
+}
+
+// One fluid-wall pair: r_ab = (dx, dz), v_ab = (dvx, dvz), b's ghost vector
+// n_b = (ghost_dx, ghost_dz), dp the particle spacing.
+HOST_DEVICE inline void accumulate_no_penetration(real dx, real dz, real distance2, real dvx, real dvz,
+                                                  real ghost_dx, real ghost_dz, real particle_spacing,
+                                                  NoPenetrationSums& s) {
+  const real dp = particle_spacing;
+  if (!(distance2 < real(1.5625) * dp * dp)) return;  // 1.25 dp
+  const real length = std::sqrt(ghost_dx * ghost_dx + ghost_dz * ghost_dz);
+  if (!(length > real(0)) || !(length <= real(2.000001) * dp)) return;  // the layer next to the face
+  const real nx = ghost_dx / length, nz = ghost_dz / length;
+  const real face_distance = nx * dx + nz * dz - real(0.5) * length;
+  if (!(face_distance < real(0.25) * dp)) return;
+  const real ramp = real(1) - real(4) * face_distance / dp;
+  const real factor = ramp < real(2) ? ramp : real(2);
+  accumulate_no_penetration_component(dvx, nx, factor, s.shift_x, s.count_x);
+  accumulate_no_penetration_component(dvz, nz, factor, s.shift_z, s.count_z);
+}
+
+// After the corrector of fluid particle i (`n` the state at t^n, `out` at
+// t^{n+1}): the corrected components replace the integrated ones.
+HOST_DEVICE inline void apply_no_penetration(int i, real dt, const ConstStateView& n, const real* dvx,
+                                             const real* dvz, const StateView& out) {
+  if (dvx[i] != real(0)) {
+    out.vx[i] = n.vx[i] + dvx[i];
+    out.x[i] = n.x[i] + dt * out.vx[i];
+  }
+  if (dvz[i] != real(0)) {
+    out.vz[i] = n.vz[i] + dvz[i];
+    out.z[i] = n.z[i] + dt * out.vz[i];
+  }
 }
 
 }  // namespace hycoast::sph
