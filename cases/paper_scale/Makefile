@@ -8,12 +8,14 @@
 #   make compare    wave_analysis metrics (out/metrics_dpDP.json), out/compare_dpDP.png and
 #                   out/velocity_dpDP.csv (crest/trough velocity at the MB and 1 L in)
 #   make all        the three in order
-#   make relaxation the same case with the MB 3 m behind x_h and a relaxation zone
-#                   up to x_h (session 7; sph.toml through RELAXATION_SED) into
-#                   OUT/relaxation_dpDP/, then the comparison, written as
-#                   OUT/*_relaxation_dpDP.*
+#   make relaxation the same case with the MB RELAXATION_LENGTH (default 3 m)
+#                   behind x_h and a relaxation zone up to x_h (sph.toml through
+#                   RELAXATION_SED: the domain and the fluid start W further
+#                   back) into OUT/relaxation_WW_dpDP/, then the comparison,
+#                   written as OUT/*_relaxation_WW_dpDP.*
 # Variables: those of ../scene.mk (BUILD, PYTHON, DP, THREADS, BACKEND, OUT,
-# CHECKPOINT_AFTER: `make CHECKPOINT_AFTER=540 DP=0.02`, run again, resumes).
+# CHECKPOINT_AFTER: `make CHECKPOINT_AFTER=540 DP=0.02`, run again, resumes),
+# RELAXATION_LENGTH (m, `make relaxation RELAXATION_LENGTH=10`).
 DP ?= 0.04
 # SPH time 0 is the boundary file's t = 6 s (sph.toml: time_offset); the
 # comparison covers two periods when the waves are fully developed at x_h + 4 L
@@ -37,14 +39,19 @@ compare: $(RUN)/gauges_elevation.nc
 	  --velocity-reference $(OUT)/reference_velocity_L1.nc --period 4.25 --velocity-csv $(OUT)/velocity_$(TAG).csv
 
 # The relaxation-zone variant of sph.toml (moving_boundary.hpp step 6): the
-# domain and the fluid start 3 m further back, the MB's face at x_h - 3 m.
-RELAXATION_SED = -e 's|^x_min = 19.58|x_min = 16.58|' -e 's|^x_min = 21.58|x_min = 18.58|' \
-  -e 's|^time_offset = 6.0|&\nrelaxation_length = 3.0|'
+# domain and the fluid start W = RELAXATION_LENGTH further back (2 m of
+# domain behind the MB's face at x_h - W as in sph.toml; x_max stays).
+RELAXATION_LENGTH ?= 3.0
+ZONE := relaxation_W$(RELAXATION_LENGTH)
+RELAXATION_SED = -e 's|^x_min = 19.58|x_min = $(shell awk 'BEGIN { print 19.58 - $(RELAXATION_LENGTH) }')|' \
+  -e 's|^x_min = 21.58|x_min = $(shell awk 'BEGIN { print 21.58 - $(RELAXATION_LENGTH) }')|' \
+  -e 's|^time_offset = 6.0|&\nrelaxation_length = $(RELAXATION_LENGTH)|'
 .PHONY: relaxation
-relaxation: $(OUT)/relaxation_dp$(DP)/gauges_elevation.nc
-	$(MAKE) compare RUN=$(OUT)/relaxation_dp$(DP) TAG=relaxation_dp$(DP) LABEL="SPH dp = $(DP) m, relaxation zone"
+relaxation: $(OUT)/$(ZONE)_dp$(DP)/gauges_elevation.nc
+	$(MAKE) compare RUN=$(OUT)/$(ZONE)_dp$(DP) TAG=$(ZONE)_dp$(DP) \
+	  LABEL="SPH dp = $(DP) m, relaxation zone W = $(RELAXATION_LENGTH) m"
 
-$(OUT)/relaxation_dp%/gauges_elevation.nc: sph.toml $(OUT)/boundary.nc $(SPH)
-	sed -e 's|^dp = .*|dp = $*|' -e 's|"out/|"|g' $(RELAXATION_SED) sph.toml > $(OUT)/relaxation_dp$*.toml
-	$(SPH) $(OUT)/relaxation_dp$*.toml -o $(OUT)/relaxation_dp$* $(SPH_FLAGS) \
-	  $(if $(wildcard $(OUT)/relaxation_dp$*/checkpoint.nc),--restart $(OUT)/relaxation_dp$*/checkpoint.nc)
+$(OUT)/$(ZONE)_dp%/gauges_elevation.nc: sph.toml $(OUT)/boundary.nc $(SPH)
+	sed -e 's|^dp = .*|dp = $*|' -e 's|"out/|"|g' $(RELAXATION_SED) sph.toml > $(OUT)/$(ZONE)_dp$*.toml
+	$(SPH) $(OUT)/$(ZONE)_dp$*.toml -o $(OUT)/$(ZONE)_dp$* $(SPH_FLAGS) \
+	  $(if $(wildcard $(OUT)/$(ZONE)_dp$*/checkpoint.nc),--restart $(OUT)/$(ZONE)_dp$*/checkpoint.nc)

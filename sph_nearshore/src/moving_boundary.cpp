@@ -260,21 +260,6 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     smooth = raw;
   }
 
-  // 6. (second part) The zone's target: these rows' velocities with their mean.
-  if (relaxation_length > 0.0) {
-    RelaxationGeometry geometry;
-    geometry.x_outer = station_x_ - relaxation_length;
-    geometry.x_inner = station_x_;
-    geometry.nx = std::max(2, static_cast<int>(std::ceil(relaxation_length / dp - 1e-9)) + 1);
-    geometry.nz = static_cast<int>(levels);
-    geometry.z0 = level_z_.front();
-    geometry.dz = dz;
-    geometry.time_scale = options_.relaxation_time;
-    if (levels < 2) throw InputError(input_message(file, "eta", "a column of at least two rows for the zone"));
-    relaxation_target_ = std::make_unique<BoundaryFileTarget>(geometry, file_time, smooth, relaxation_celerity_,
-                                                              options_.ramp_duration);
-  }
-
   // 3. Drift removal, per row, on the whole record (the filter may look before SPH time 0).
   drift_window_ = 0.0;
   if (options_.drift == DriftRemoval::running_mean) {
@@ -298,6 +283,48 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     }
     return slow;
   };
+  // 6. (second part) The zone's target: these rows' velocities with their mean
+  // current, less the slow part of the file's volume transport as a
+  // depth-uniform current, wherever the column's drift is removed. The column
+  // behind the zone then carries no mean volume (step 3), nor may the zone:
+  // whatever mean transport its target carried past x_h would have to come
+  // out of the fluid between the column and x_h, so the zone would drain from
+  // its back while the closed SPH flume fills. And the file does carry one: a
+  // propagator flume is open to the mean flow (its weakly reflective
+  // generator admits mass, its sponge relaxes eta to 0), +0.024 m2/s at the
+  // paper scale's x_h, a quarter of the waves' Stokes transport. Subtracting
+  // Q_slow / h_slow from every row (Q = sum_k u_k dz_k the file's column
+  // transport, h = d + eta, both through step 3's filter) leaves the target
+  // with the return current of a closed flume, uniform below the trough as in
+  // irrotational flow, and keeps the wave and the mean's vertical shape.
+  if (relaxation_length > 0.0) {
+    RelaxationGeometry geometry;
+    geometry.x_outer = station_x_ - relaxation_length;
+    geometry.x_inner = station_x_;
+    geometry.nx = std::max(2, static_cast<int>(std::ceil(relaxation_length / dp - 1e-9)) + 1);
+    geometry.nz = static_cast<int>(levels);
+    geometry.z0 = level_z_.front();
+    geometry.dz = dz;
+    geometry.time_scale = options_.relaxation_time;
+    if (levels < 2) throw InputError(input_message(file, "eta", "a column of at least two rows for the zone"));
+    std::vector<double> target = smooth;
+    if (options_.drift != DriftRemoval::none) {
+      std::vector<double> transport(records), column(records);
+      for (std::size_t n = 0; n < records; ++n) {
+        const double* u = &data.u[data.layer_index(n, options_.station, 0)];
+        const double* interfaces = &data.z_interface[data.interface_index(n, options_.station, 0)];
+        transport[n] = 0.0;
+        for (std::size_t k = 0; k < layers; ++k) transport[n] += u[k] * (interfaces[k + 1] - interfaces[k]);
+        column[n] = interfaces[layers] - interfaces[0];
+      }
+      const std::vector<double> slow_transport = slow_part(transport), slow_column = slow_part(column);
+      for (std::size_t n = 0; n < records; ++n) {
+        for (std::size_t j = 0; j < levels; ++j) target[n * levels + j] -= slow_transport[n] / slow_column[n];
+      }
+    }
+    relaxation_target_ = std::make_unique<BoundaryFileTarget>(geometry, file_time, std::move(target),
+                                                              relaxation_celerity_, options_.ramp_duration);
+  }
   if (options_.drift != DriftRemoval::none) {
     std::vector<double> series(records);
     for (std::size_t j = 0; j < levels; ++j) {

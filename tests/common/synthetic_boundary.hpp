@@ -65,6 +65,14 @@ struct LinearWave {
   }
 };
 
+// The provenance a boundary file on disk needs (boundary::write_file).
+inline BoundaryData with_provenance(BoundaryData data, double output_interval) {
+  data.header.provenance.title = "synthetic";
+  data.header.provenance.output_interval = output_interval;
+  data.header.provenance.gravity = kGravity;
+  return data;
+}
+
 // A wave over a mean current with zero depth integral, forward near the
 // surface and back at the bed (a Stokes-drift / return-flow pair that a
 // closed MB cannot carry): U(z) = -U0 cos(pi (z + d) / d), layer means exact.
@@ -78,10 +86,16 @@ inline BoundaryData wave_on_current(const LinearWave& wave, double duration) {
                                                          (std::sin(kPi * (hi + d) / d) - std::sin(kPi * (lo + d) / d));
                                   return wave.layer_mean(t, lo, hi) + current;
                                 });
-  data.header.provenance.title = "synthetic";
-  data.header.provenance.output_interval = 0.02;
-  data.header.provenance.gravity = kGravity;
-  return data;
+  return with_provenance(std::move(data), 0.02);
+}
+
+// A wave on a depth-uniform current U: a file that carries a net volume
+// transport U d (plus the Stokes transport), as a propagator flume open to
+// the mean flow writes one (tests/coupling, the relaxation zone's mass balance).
+inline BoundaryData wave_on_uniform_current(const LinearWave& wave, double duration, double current) {
+  return with_provenance(make_data(wave.depth, 8, duration, 0.02, [&](double t) { return wave.eta(t); },
+                                   [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi) + current; }),
+                         0.02);
 }
 
 }  // namespace hycoast_test

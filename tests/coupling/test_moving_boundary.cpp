@@ -518,7 +518,11 @@ namespace {
 
 // The target is the file's row velocity with its mean kept, shifted in time
 // by (x_h - x) / c along the zone, c the linear phase speed at the record's
-// mean period; the MB at x_h - W samples the file at t + W/c.
+// mean period, less the file's mean volume transport as a depth-uniform
+// current (with the MB's drift removed); the MB at x_h - W samples the file
+// at t + W/c. The wave on the current carries the linear wave's Stokes
+// transport a^2 omega coth(kd) / 2 (the current's integral is zero), so the
+// target is the shifted row velocity less a^2 omega coth(kd) / (2 d) on every row.
 TEST(RelaxationZone, TargetIsTheShiftedFileVelocityWithItsMean) {
   LinearWave wave;
   wave.height = 0.02;
@@ -551,23 +555,29 @@ TEST(RelaxationZone, TargetIsTheShiftedFileVelocityWithItsMean) {
   double mean_error = 0.0;
   const int samples = 300;
   std::vector<double> mean(g.nz, 0.0);
+  const double a = 0.5 * wave.height, kd = wave.k() * wave.depth;
+  const double stokes_current = a * a * wave.omega() / std::tanh(kd) / (2.0 * wave.depth);
   for (int i = 0; i < samples; ++i) {
     const double t = 5.0 + 4.0 * wave.period * i / samples;  // four whole periods
     target->evaluate(t, u.data());
     for (int k = 0; k < g.nx; ++k) {
       const double x = g.x_outer + k * g.dx();
+      const double shifted = t + (10.0 - x) / mb.relaxation_celerity();
+      const double correction = u[k] - at_station.velocity(0, shifted);
+      ASSERT_NEAR(correction, -stokes_current, 0.05 * stokes_current) << "t " << t << " x " << x;
       for (int m = 0; m < g.nz; ++m) {
-        ASSERT_NEAR(u[m * g.nx + k], at_station.velocity(m, t + (10.0 - x) / mb.relaxation_celerity()), 1e-12);
+        ASSERT_NEAR(u[m * g.nx + k] - at_station.velocity(m, shifted), correction, 1e-12) << "depth-uniform";
       }
     }
     for (int m = 0; m < g.nz; ++m) mean[m] += u[m * g.nx] / samples;
   }
-  // The mean over whole periods is the current (rows below the trough; the
-  // 8 layers and the vertical smoothing cost a few percent of U0).
+  // The mean over whole periods is the current less the Stokes return flow
+  // (rows below the trough; the 8 layers and the vertical smoothing cost a
+  // few percent of U0).
   for (int m = 0; m < g.nz; ++m) {
     const double z = g.z0 + m * g.dz;
     if (z > -wave.height) continue;
-    mean_error = std::max(mean_error, std::abs(mean[m] - mean_current(z, wave.depth)));
+    mean_error = std::max(mean_error, std::abs(mean[m] - mean_current(z, wave.depth) + stokes_current));
   }
   EXPECT_LT(mean_error, 0.1 * kCurrent);
   // ... while the MB's own rows have zero mean (drift control): the zone carries what the MB cannot.
@@ -662,19 +672,21 @@ TEST(RelaxationZone, RefusesASlopingBedOrAShortRecordInTheZone) {
 // 1.5 s), at z = -0.2 d and -0.8 d (U = +-0.81 U0), in the middle of the zone
 // (x_h - W/2) and d/2 in front of x_h.
 struct ZoneRun {
-  std::vector<double> mean;        // m/s, at the probes of run_flume_on_current
+  std::vector<double> mean;        // m/s, at the probes of run_flume
   double fluid_mass_change = 0;    // relative
+  // m2: the fluid volume past x_h (per metre of width), mean over the last
+  // period, less the volume there at rest.
+  double volume_past_station = 0;
 };
 
 const std::vector<double> kProbeX{9.8, 9.8, 10.2, 10.2}, kProbeZ{-0.08, -0.32, -0.08, -0.32};
 
-ZoneRun run_flume_on_current(double relaxation_length) {
-  LinearWave wave;
-  wave.height = 0.02;
+ZoneRun run_flume(double relaxation_length, const BoundaryData& data, const std::string& name) {
+  const LinearWave wave;  // the depth and period of the records
   const std::string dir = std::string(HYCOAST_BINARY_DIR) + "/tests/coupling/relaxation";
   std::filesystem::create_directories(dir);
-  const std::string file = dir + "/current.nc";
-  hycoast::boundary::write_file(file, wave_on_current(wave, 8.0));
+  const std::string file = dir + "/" + name + ".nc";
+  hycoast::boundary::write_file(file, data);
   // The MB face at x_h - W = 9.6 m, the fluid from there (without the zone
   // the MB stands at x_h and the fluid starts there); a damping zone at the far wall.
   const double duration = 3.0 * wave.period;
@@ -684,11 +696,19 @@ ZoneRun run_flume_on_current(double relaxation_length) {
        << "left_wall = false\nwall_top = 0.2\n[seabed]\nz = -0.4\n[moving_boundary]\nfile = '" << file << "'\n"
        << "relaxation_length = " << relaxation_length << "\n[[fluid]]\nx_min = " << 10.0 - relaxation_length
        << "\nz_max = 0.0\n[[damping]]\nx_start = 11.0\nx_end = 11.6\n";
-  const auto case_file = hycoast::CaseFile::from_string(text.str(), dir + "/current.toml");
+  const auto case_file = hycoast::CaseFile::from_string(text.str(), dir + "/" + name + ".toml");
   hycoast::sph::CaseSetup setup = hycoast::sph::load_case(*case_file);
   EXPECT_EQ(setup.scene.relaxation != nullptr, relaxation_length > 0.0);
   hycoast::sph::Solver solver(std::move(setup.scene));
   const double mass0 = solver.fluid_mass();
+  const double particle_volume = solver.particle_mass() / solver.physics().reference_density;
+  auto volume_past_station = [&] {
+    const auto& p = solver.particles();
+    int count = 0;
+    for (int i = solver.boundary_count(); i < solver.particle_count(); ++i) count += p.x[i] >= 10.0;
+    return count * particle_volume;
+  };
+  const double volume0 = volume_past_station();
   std::vector<hycoast::sph::PointSums> sums;
   ZoneRun run;
   run.mean.assign(kProbeX.size(), 0.0);
@@ -698,12 +718,20 @@ ZoneRun run_flume_on_current(double relaxation_length) {
     while (solver.time() < next - 1e-12) solver.step(next - solver.time());
     solver.sample_fluid(kProbeX, kProbeZ, sums);
     for (std::size_t i = 0; i < sums.size(); ++i) run.mean[i] += sums[i].vx / sums[i].shepard;
+    run.volume_past_station += volume_past_station();
     ++samples;
   }
   for (double& m : run.mean) m /= samples;
+  run.volume_past_station = run.volume_past_station / samples - volume0;
   run.fluid_mass_change = (solver.fluid_mass() - mass0) / mass0;
   std::printf("W = %.2f m: %lld steps\n", relaxation_length, static_cast<long long>(solver.steps()));
   return run;
+}
+
+ZoneRun run_flume_on_current(double relaxation_length) {
+  LinearWave wave;
+  wave.height = 0.02;
+  return run_flume(relaxation_length, wave_on_current(wave, 8.0), "current");
 }
 
 TEST(RelaxationZoneFlume, FluidInTheZoneTakesTheFileMeanCurrent) {
@@ -727,6 +755,32 @@ TEST(RelaxationZoneFlume, FluidInTheZoneTakesTheFileMeanCurrent) {
     }
   }
   EXPECT_EQ(zone.fluid_mass_change, 0.0) << "the zone creates and deletes no particle";
+}
+
+// The zone's mass balance. A propagator flume is open to the mean flow (its
+// generator admits mass, its sponge removes it), so a boundary file carries a
+// net volume transport (+0.024 m2/s at the paper scale's x_h, a quarter of
+// the Stokes transport); the SPH flume behind a drift-controlled MB and in
+// front of a wall is closed and cannot. A zone that imposed it drained the
+// fluid between the MB and x_h into the rest of the flume. Here the file is
+// the lab wave on a uniform current of 0.03 m/s, a transport U d = 0.012 m2/s,
+// in the 4.5 s run 0.054 m2, a third of what the zone holds (0.16 m2). The
+// volume past x_h, averaged over the last period (which cancels the wave's own
+// volume oscillation, a c / omega = 0.0045 m2 peak), measures what the zone
+// moved there. Measured: +0.0069 m2 (0.13 of U d t; the zone empties from
+// its back as it pumps, which slows it) with the file's transport in the
+// target; -0.0005 m2 (0.009) with it removed.
+TEST(RelaxationZoneFlume, ZoneCarriesNoNetVolumeIntoAClosedFlume) {
+  LinearWave wave;
+  wave.height = 0.02;
+  const double current = 0.03;
+  const ZoneRun zone = run_flume(0.4, hycoast_test::wave_on_uniform_current(wave, 8.0, current), "net_current");
+  const double carried = current * wave.depth * 3.0 * wave.period;  // what the file carries past x_h, m2
+  std::printf("volume past x_h over the last period, less its rest value: %+.5f m2 (the file carries %.4f m2)\n",
+              zone.volume_past_station, carried);
+  RecordProperty("volume_past_station", std::to_string(zone.volume_past_station));
+  EXPECT_LT(std::abs(zone.volume_past_station), 0.03 * carried);
+  EXPECT_EQ(zone.fluid_mass_change, 0.0);
 }
 
 }  // namespace

@@ -46,6 +46,13 @@
 //     row velocity of steps 1-2 (layer mapping and vertical smoothing, on the
 //     MB's own rows) with the mean kept, ramped as step 5. Only u is relaxed:
 //     w is left to the SPH's continuity (relaxation_zone.hpp says why).
+//     Mass balance: with drift control on, the column carries no mean volume,
+//     and so the target must not either, or the zone drains from its back
+//     into the closed SPH flume; the slow part (step 3's filter) of the file's
+//     column transport sum_k u_k dz_k, over the slow part of its depth d + eta,
+//     is subtracted from every row as a depth-uniform current. A propagator
+//     flume is open to the mean flow (generator in, sponge out), so a file
+//     does carry one: +0.024 m2/s at the paper scale's x_h.
 // The result is one value per record and level; between records the velocity
 // is linear in time (the file's own time interpolation), and the displacement
 // is the exact integral of that piecewise-linear velocity, from precomputed
