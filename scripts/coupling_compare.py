@@ -106,8 +106,25 @@ def layer_velocity_at(reference, z):
     return u[np.arange(len(eta)), layer]
 
 
+def harmonics(time, value, window, period):
+    """(mean, a1, a2, phase of the second harmonic less twice the first's) of
+    the window's whole periods: the Fourier coefficients at 1/T and 2/T. The
+    relative phase tells a bound second harmonic from a free one: a free one
+    travels at its own celerity, so along the flume the pair beats."""
+    end = window[0] + period * np.floor((window[1] - window[0]) / period + 1e-9)
+    inside = (time >= window[0]) & (time < end) & np.isfinite(value)
+    if not inside.any():
+        return (float("nan"),) * 4
+    t, v = time[inside], value[inside]
+    first = 2.0 * np.mean(v * np.exp(-2j * np.pi * t / period))
+    second = 2.0 * np.mean(v * np.exp(-4j * np.pi * t / period))
+    relative = (np.angle(second) - 2.0 * np.angle(first) + np.pi) % (2.0 * np.pi) - np.pi
+    return float(np.mean(v)), float(abs(first)), float(abs(second)), float(relative)
+
+
 def velocity_table(args):
-    """Rows (probe, x, z, reference crest, model crest, reference trough, model trough)."""
+    """Rows (probe, x, z, reference crest, model crest, reference trough, model
+    trough, reference harmonics, model harmonics)."""
     try:
         with netCDF4.Dataset(args.velocity_model) as nc:
             nc.set_auto_mask(False)
@@ -127,10 +144,12 @@ def velocity_table(args):
     for i, name in enumerate(names):
         for reference in references:
             if name.startswith(reference[0] + "_"):
-                ref_crest, ref_trough = crest_and_trough(reference[2], layer_velocity_at(reference, zs[i]),
-                                                         args.window, args.period)
+                ref_u = layer_velocity_at(reference, zs[i])
+                ref_crest, ref_trough = crest_and_trough(reference[2], ref_u, args.window, args.period)
                 crest, trough = crest_and_trough(time, u[:, i], args.window, args.period)
-                rows.append((name, xs[i], zs[i], ref_crest, crest, ref_trough, trough))
+                rows.append((name, xs[i], zs[i], ref_crest, crest, ref_trough, trough,
+                             harmonics(reference[2], ref_u, args.window, args.period),
+                             harmonics(time, u[:, i], args.window, args.period)))
     if not rows:
         sys.exit(f"coupling_compare.py: {args.velocity_model}: no probe named STATION_suffix for the stations of "
                  + ", ".join(args.velocity_reference))
@@ -143,11 +162,18 @@ def print_velocity_table(rows, csv_path):
     lines = [",".join(header)]
     print(f"{'probe':<10} {'x [m]':>8} {'z [m]':>7}  {'u crest ref/SPH [m/s]':>22} {'ratio':>6}  "
           f"{'u trough ref/SPH [m/s]':>23} {'ratio':>6}")
-    for name, x, z, ref_crest, crest, ref_trough, trough in rows:
+    for name, x, z, ref_crest, crest, ref_trough, trough, _, _ in rows:
         print(f"{name:<10} {x:8.3f} {z:7.3f}  {ref_crest:10.4f} {crest:10.4f}  {crest / ref_crest:6.3f}  "
               f"{ref_trough:11.4f} {trough:10.4f}  {trough / ref_trough:6.3f}")
         lines.append(",".join([name] + [f"{v:.6g}" for v in (x, z, ref_crest, crest, crest / ref_crest, ref_trough,
                                                             trough, trough / ref_trough)]))
+    # What makes crest and trough differ: the mean current and the second
+    # harmonic (its amplitude and phase against the first's).
+    print(f"{'probe':<10} {'mean ref/SPH [m/s]':>19}  {'a1 ref/SPH [m/s]':>17}  {'a2 ref/SPH [m/s]':>17}  "
+          f"{'phase(a2) - 2 phase(a1) ref/SPH':>32}")
+    for name, _, _, _, _, _, _, ref, model in rows:
+        print(f"{name:<10} {ref[0]:+9.4f} {model[0]:+9.4f}  {ref[1]:8.4f} {model[1]:8.4f}  "
+              f"{ref[2]:8.4f} {model[2]:8.4f}  {ref[3]:+15.2f} {model[3]:+16.2f}")
     if csv_path:
         with open(csv_path, "w") as f:
             f.write("\n".join(lines) + "\n")
