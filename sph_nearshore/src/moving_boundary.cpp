@@ -321,6 +321,10 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
       for (std::size_t n = 0; n < records; ++n) {
         for (std::size_t j = 0; j < levels; ++j) target[n * levels + j] -= slow_transport[n] / slow_column[n];
       }
+      // For the summary: the file's mean transport over the run (the records from SPH time 0).
+      relaxation_transport_removed_ = 0.0;
+      for (std::size_t n = first_used; n < records; ++n) relaxation_transport_removed_ += transport[n];
+      relaxation_transport_removed_ /= static_cast<double>(records - first_used);
     }
     relaxation_target_ = std::make_unique<BoundaryFileTarget>(geometry, file_time, std::move(target),
                                                               relaxation_celerity_, options_.ramp_duration);
@@ -573,7 +577,11 @@ std::string MovingBoundary::describe() const {
   if (relaxation_celerity_ > 0.0)
     out << ", face at x " << face_x() << " m behind a relaxation zone to x " << station_x_ << " m (toward the file's "
         << "velocities with their mean, shifted at c " << relaxation_celerity_ << " m/s, tau "
-        << options_.relaxation_time << " s)";
+        << options_.relaxation_time << " s"
+        << (options_.drift != DriftRemoval::none ? ", less the file's mean volume transport (" +
+                                                       format_number(relaxation_transport_removed_) + " m2/s)"
+                                                 : std::string())
+        << ")";
   out << ", max excursion " << max_excursion_ << " m (" << max_excursion_ / dp << " dp), max row separation "
       << max_neighbour_separation_ << " m";
   return out.str();

@@ -212,6 +212,7 @@ class MovingBoundary final : public PrescribedMotion {
   std::vector<boundary::CumulativeIntegral> rows_;
   double max_excursion_ = 0.0, max_neighbour_separation_ = 0.0;
   double relaxation_celerity_ = 0.0;
+  double relaxation_transport_removed_ = 0.0;  // m2/s: the file's mean column transport the zone's target loses
   std::unique_ptr<RelaxationTarget> relaxation_target_;
 };
 
