@@ -10,7 +10,7 @@
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
 #include "hycoast/sph/case_setup.hpp"  // BedProfile
-#include "hycoast/sph/piston.hpp"  // dispersion_wavenumber
+#include "hycoast/linear_dispersion.hpp"
 
 namespace hycoast::sph {
 namespace {
@@ -160,7 +160,7 @@ MovingBoundary::MovingBoundary(const boundary::BoundaryData& data, const MovingB
     relaxation_celerity_ =
         options_.celerity > 0.0
             ? options_.celerity
-            : omega / dispersion_wavenumber(omega, station_depth_, header.provenance.gravity);
+            : omega / linear_wavenumber(omega, station_depth_, header.provenance.gravity);
     if (options_.relaxation_time <= 0.0) options_.relaxation_time = 2.0 * kPi / omega / 1000.0;
     shift = relaxation_length / relaxation_celerity_;
     if (start + shift >= data.time.back()) {

@@ -73,18 +73,4 @@ double biesel_height_ratio(double kd) {
   return 2.0 * (std::cosh(2.0 * kd) - 1.0) / (std::sinh(2.0 * kd) + 2.0 * kd);
 }
 
-double dispersion_wavenumber(double omega, double depth, double gravity) {
-  // Start from the deep/shallow-water blend of Eckart (1952), then Newton.
-  double k = omega * omega / gravity / std::sqrt(std::tanh(omega * omega * depth / gravity));
-  for (int it = 0; it < 50; ++it) {
-    const double t = std::tanh(k * depth);
-    const double f = gravity * k * t - omega * omega;
-    const double df = gravity * t + gravity * k * depth * (1.0 - t * t);
-    const double step = f / df;
-    k -= step;
-    if (std::fabs(step) < 1e-14 * k) break;
-  }
-  return k;
-}
-
 }  // namespace hycoast::sph

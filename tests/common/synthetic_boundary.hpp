@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "hycoast/boundary_file.hpp"
-#include "hycoast/sph/piston.hpp"  // dispersion_wavenumber
+#include "hycoast/linear_dispersion.hpp"
 
 namespace hycoast_test {
 
@@ -51,7 +51,7 @@ inline BoundaryData make_data(double depth, int layers, double duration, double 
 struct LinearWave {
   double depth = 0.4, height = 0.04, period = 1.5;
   double omega() const { return 2.0 * kPi / period; }
-  double k() const { return hycoast::sph::dispersion_wavenumber(omega(), depth, kGravity); }
+  double k() const { return hycoast::linear_wavenumber(omega(), depth, kGravity); }
   double eta(double t) const { return 0.5 * height * std::cos(omega() * t); }
   // u(z, t) = a omega cosh(k(z + d)) / sinh(k d) cos(omega t)
   double u(double t, double z) const {

@@ -20,6 +20,7 @@
 
 #include <cmath>
 
+#include "hycoast/linear_dispersion.hpp"
 #include "hycoast/sph/piston.hpp"
 #include "hycoast/waves/analysis.hpp"
 #include "sph_test_support.hpp"
@@ -69,7 +70,7 @@ x = 1.2
   const GaugeSampler sampler(setup.gauges, setup.bed);
   Solver solver(std::move(setup.scene));
   const sph_test::GaugeRecord record = sph_test::run_with_gauges(solver, sampler, 6.0, 0.01);
-  const double k = dispersion_wavenumber(2 * M_PI / period, d, g);
+  const double k = hycoast::linear_wavenumber(2 * M_PI / period, d, g);
   const double expected = stroke * biesel_height_ratio(k * d);
   for (int gauge = 0; gauge < 3; ++gauge) {
     hycoast::waves::TimeSeries half_mass, column_mass;

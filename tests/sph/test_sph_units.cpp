@@ -16,6 +16,7 @@
 #include "hycoast/sph/interaction_setup.hpp"
 #include "hycoast/sph/kernels.hpp"
 #include "hycoast/sph/modified_dbc.hpp"
+#include "hycoast/linear_dispersion.hpp"
 #include "hycoast/sph/piston.hpp"
 #include "hycoast/sph/run.hpp"
 #include "hycoast/sph/snapshots.hpp"
@@ -143,7 +144,7 @@ TEST(SphWavemaker, BieselLimitsAndDispersion) {
   EXPECT_NEAR(biesel_height_ratio(1e-3) / 1e-3, 1.0, 1e-3);  // shallow water: H/S = kd
   EXPECT_NEAR(biesel_height_ratio(10.0), 2.0, 1e-6);           // deep water: H/S = 2
   const double omega = 2 * M_PI / 1.5, d = 0.4, g = 9.81;
-  const double k = dispersion_wavenumber(omega, d, g);
+  const double k = hycoast::linear_wavenumber(omega, d, g);
   EXPECT_NEAR(g * k * std::tanh(k * d), omega * omega, 1e-10);
   PistonMotion piston(0.1, 1.5, 3.0);
   EXPECT_DOUBLE_EQ(piston.displacement(0.0), 0.0);

@@ -486,25 +486,6 @@ double half_cosine_ramp(double t, double duration) {
   return 0.5 * (1.0 - std::cos(kPi * t / duration));
 }
 
-double linear_wavenumber(double omega, double depth, double gravity) {
-  if (!(omega > 0.0) || !(depth > 0.0) || !(gravity > 0.0)) {
-    throw std::invalid_argument("linear_wavenumber: omega, depth and gravity must be positive");
-  }
-  // Solve x tanh x = y for x = k d, y = omega^2 d / g.
-  const double y = omega * omega * depth / gravity;
-  // Fenton & McKee (1990): x ~ y coth(y^{3/4})^{2/3}, within 1.5% everywhere.
-  double x = y * std::pow(1.0 / std::tanh(std::pow(y, 0.75)), 2.0 / 3.0);
-  for (int iteration = 0; iteration < 50; ++iteration) {
-    const double t = std::tanh(x);
-    const double f = x * t - y;
-    const double slope = t + x * (1.0 - t * t);
-    const double step = f / slope;
-    x -= step;
-    if (std::abs(step) <= 1e-15 * x) break;
-  }
-  return x / depth;
-}
-
 std::unique_ptr<IncidentSignal> make_incident_signal(const CaseTable& wave, double depth,
                                                      double gravity) {
   const std::vector<std::string> types{"regular", "stokes2", "jonswap", "pierson_moskowitz", "file", "solitary"};

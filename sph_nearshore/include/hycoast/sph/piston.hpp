@@ -31,8 +31,5 @@ class PistonMotion final : public PrescribedMotion {
 // Biesel transfer function of a piston: H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd).
 double biesel_height_ratio(double kd);
 
-// Wavenumber k of linear waves of angular frequency omega in depth d
-// (omega^2 = g k tanh(k d), solved by Newton iteration).
-double dispersion_wavenumber(double omega, double depth, double gravity);
 
 }  // namespace hycoast::sph

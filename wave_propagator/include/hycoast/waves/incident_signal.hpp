@@ -40,6 +40,8 @@
 #include <string>
 #include <vector>
 
+#include "hycoast/linear_dispersion.hpp"
+
 namespace hycoast {
 class CaseTable;
 }
@@ -99,10 +101,9 @@ class IncidentSignal {
 std::unique_ptr<IncidentSignal> make_incident_signal(const hycoast::CaseTable& wave, double depth,
                                                      double gravity);
 
-// Wavenumber k (rad/m) of the exact linear dispersion relation
-// omega^2 = g k tanh(k d), by Newton iteration from Fenton & McKee's (1990)
-// explicit approximation; accurate to round-off for every kd (shallow to deep).
-double linear_wavenumber(double omega, double depth, double gravity);
+// The linear dispersion relation, shared with the SPH stage
+// (hycoast/linear_dispersion.hpp).
+using ::hycoast::linear_wavenumber;
 
 // Half-cosine ramp: 0 for t <= 0, 0.5 (1 - cos(pi t / duration)) up to `duration`, then 1.
 // Zero value and zero slope at t = 0; duration <= 0 means no ramp.
