@@ -55,11 +55,16 @@ MovingBoundaryOptions options_for(double dp, double depth) {
   return options;
 }
 
+// The linear wave's layer-mean record: `layers` layers, `duration` s every `interval` s.
+BoundaryData linear_wave_data(const LinearWave& wave, int layers, double duration, double interval) {
+  return make_data(wave.depth, layers, duration, interval, [&](double t) { return wave.eta(t); },
+                   [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+}
+
 // The linear wave's record (4 layers, 6 s every 0.05 s) with the provenance a
 // boundary file on disk needs: the tests that write one and read it back.
 BoundaryData linear_wave_file_data(const LinearWave& wave) {
-  BoundaryData data = make_data(wave.depth, 4, 6.0, 0.05, [&](double t) { return wave.eta(t); },
-                                [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  BoundaryData data = linear_wave_data(wave, 4, 6.0, 0.05);
   data.header.provenance.title = "synthetic";
   data.header.provenance.output_interval = 0.05;
   return data;
@@ -110,8 +115,7 @@ TEST(MovingBoundary, LinearInTimeVelocityWithOffsetIsIntegratedExactly) {
 
 TEST(MovingBoundary, DisplacementIsTheIntegralOfTheVelocity) {
   const LinearWave wave;
-  const BoundaryData data = make_data(wave.depth, 8, 15.0, 0.05, [&](double t) { return wave.eta(t); },
-                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  const BoundaryData data = linear_wave_data(wave, 8, 15.0, 0.05);
   MovingBoundary mb(data, options_for(0.02, wave.depth));
   // Central differences of the displacement reproduce the velocity (to the
   // O(h^2) error of the difference of a piecewise quadratic: tiny at h = 1e-5).
@@ -134,8 +138,7 @@ TEST(MovingBoundary, DisplacementIsTheIntegralOfTheVelocity) {
 TEST(MovingBoundary, AccelerationIsTheSlopeOfTheVelocityOfEachRow) {
   const LinearWave wave;
   const double dp = 0.02;
-  const BoundaryData data = make_data(wave.depth, 8, 15.0, 0.02, [&](double t) { return wave.eta(t); },
-                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  const BoundaryData data = linear_wave_data(wave, 8, 15.0, 0.02);
   auto options = options_for(dp, wave.depth);
   options.ramp_duration = 1.0;
   options.particle_layers = 2;
@@ -175,8 +178,7 @@ TEST(MovingBoundary, AccelerationIsTheSlopeOfTheVelocityOfEachRow) {
 double linear_profile_error(LayerMapping mapping) {
   const LinearWave wave;
   const double dp = wave.depth / 20.0;
-  const BoundaryData data = make_data(wave.depth, 8, 30.0, 0.02, [&](double t) { return wave.eta(t); },
-                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  const BoundaryData data = linear_wave_data(wave, 8, 30.0, 0.02);
   auto options = options_for(dp, wave.depth);
   options.mapping = mapping;
   MovingBoundary mb(data, options);
@@ -307,8 +309,7 @@ TEST(MovingBoundary, RampStartsAtRestAndShiftsTheStrokeByHalfTheRamp) {
 TEST(MovingBoundary, EvaluateMovesParticlesHorizontallyOnly) {
   const LinearWave wave;
   const double dp = 0.02;
-  const BoundaryData data = make_data(wave.depth, 8, 10.0, 0.05, [&](double t) { return wave.eta(t); },
-                                      [&](double t, double lo, double hi) { return wave.layer_mean(t, lo, hi); });
+  const BoundaryData data = linear_wave_data(wave, 8, 10.0, 0.05);
   auto options = options_for(dp, wave.depth);
   options.particle_layers = 3;
   MovingBoundary mb(data, options);
