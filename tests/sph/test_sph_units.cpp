@@ -7,6 +7,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 
@@ -603,6 +604,31 @@ TEST(SphApp, BadInputExitsTwoWithoutOutput) {
   EXPECT_EQ(WEXITSTATUS(std::system((exe + " --help > /dev/null").c_str())), 0);
   EXPECT_EQ(WEXITSTATUS(std::system((exe + " --version > /dev/null").c_str())), 0);
   EXPECT_EQ(WEXITSTATUS(std::system((exe + " --no-such-option 2> /dev/null").c_str())), 2);
+}
+
+// The case-file reference in sph_nearshore/README.md loads as it stands
+// (unknown keys are errors), so the documentation cannot drift from the
+// reader: the dam-break column 0.6 m x 0.3 m at dp 5 mm, a structure, a
+// piston (its particles the moving ones), a damping zone, three gauges.
+TEST(SphApp, ReadmeCaseReferenceLoads) {
+  const std::string path = std::string(HYCOAST_SOURCE_DIR) + "/sph_nearshore/README.md";
+  std::ifstream in(path);
+  ASSERT_TRUE(in) << path;
+  const std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string fence = "```toml\n";
+  const auto begin = readme.find(fence);
+  ASSERT_NE(begin, std::string::npos) << path << ": no toml listing";
+  const auto end = readme.find("```", begin + fence.size());
+  ASSERT_NE(end, std::string::npos) << path << ": the toml listing is not closed";
+  const auto setup =
+      sph_test::setup_from_text(readme.substr(begin + fence.size(), end - begin - fence.size()), path);
+  const auto& scene = setup.scene;
+  EXPECT_EQ(scene.particles.x.size() - static_cast<std::size_t>(scene.boundary_count), 120u * 60u);
+  int moving = 0;
+  for (const auto& body : scene.bodies) moving += body.motion ? body.end - body.begin : 0;
+  EXPECT_EQ(moving, 360);  // the piston: 3 layers of 120 particles from the bed to wall_top
+  EXPECT_EQ(scene.damping.size(), 1u);
+  EXPECT_EQ(setup.gauges.size(), 3u);
 }
 
 TEST(SphApp, EstimateReportsCountsStepsAndTime) {
