@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace fs = std::filesystem;
 
@@ -150,18 +152,30 @@ INSTANTIATE_TEST_SUITE_P(
                               "nowhere.txt"}),
     [](const ::testing::TestParamInfo<BadCase>& info) { return std::string(info.param.name); });
 
-// The example cases shipped with the propagator stay valid (every key known).
+// The example cases shipped with the propagator and the case-file reference
+// in wave_propagator/README.md stay valid (every key known).
 TEST(Cli, ExampleCasesParse) {
+  std::vector<std::pair<std::string, std::string>> cases;
   for (const char* name : {"ciem_flume.toml", "beji_battjes_bar.toml"}) {
-    const fs::path dir = scratch(std::string("example_") + name);
-    fs::copy_file(fs::path(HYCOAST_SOURCE_DIR) / "wave_propagator/examples" / name, dir / "case.toml");
-    std::string text = slurp(dir / "case.toml");
+    cases.emplace_back(name, slurp(fs::path(HYCOAST_SOURCE_DIR) / "wave_propagator/examples" / name));
+  }
+  const std::string readme = slurp(fs::path(HYCOAST_SOURCE_DIR) / "wave_propagator/README.md");
+  const std::string fence = "```toml\n";
+  const auto begin = readme.find(fence), end = readme.find("```", begin + fence.size());
+  ASSERT_NE(begin, std::string::npos) << "wave_propagator/README.md: no toml listing";
+  ASSERT_NE(end, std::string::npos) << "wave_propagator/README.md: the toml listing is not closed";
+  cases.emplace_back("README.md", readme.substr(begin + fence.size(), end - begin - fence.size()));
+  for (auto& [name, text] : cases) {
+    const fs::path dir = scratch("example_" + name);
     // Run the first second only: the check is that every key is accepted.
-    const auto at = text.find("duration = ");
-    ASSERT_NE(at, std::string::npos);
-    text.replace(at, text.find('\n', at) - at, "duration = 1.0");
-    const auto start = text.find("statistics_start = ");
-    if (start != std::string::npos) text.replace(start, text.find('\n', start) - start, "statistics_start = 0.0");
+    const auto set = [&text = text](const std::string& key, const std::string& value) {
+      const auto at = text.find("\n" + key + " = ");
+      if (at != std::string::npos) text.replace(at + 1, text.find('\n', at + 1) - at - 1, key + " = " + value);
+      return at != std::string::npos;
+    };
+    ASSERT_TRUE(set("duration", "1.0")) << name;
+    set("statistics_start", "0.0");
+    set("statistics_end", "1.0");
     write(dir / "case.toml", text);
     const Result r = run(dir, "case.toml -q");
     EXPECT_EQ(r.status, 0) << name << ": " << r.err;
