@@ -9,8 +9,8 @@
 
 #include "hycoast/case_file.hpp"
 #include "hycoast/input_error.hpp"
-#include "hycoast/sph/case_setup.hpp"  // BedProfile
 #include "hycoast/linear_dispersion.hpp"
+#include "hycoast/sph/case_setup.hpp"  // BedProfile
 
 namespace hycoast::sph {
 namespace {

@@ -31,5 +31,4 @@ class PistonMotion final : public PrescribedMotion {
 // Biesel transfer function of a piston: H/S = 2 (cosh 2kd - 1) / (sinh 2kd + 2kd).
 double biesel_height_ratio(double kd);
 
-
 }  // namespace hycoast::sph
